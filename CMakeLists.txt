@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.22)
+# C is enabled because CMake modules that Debian's PCL/VTK configs pull in (MPI) need it.
+project(whiskerbench VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(WB_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(WB_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+# Determinism: same seed, same bytes. No FMA contraction, no fast-math, no -march=native
+# (shared/reference/physics.md section 6, rules 10-11).
+add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra)
+
+find_package(PkgConfig REQUIRED)
+# Double-precision Bullet: 2 mm whisker masts on a 29 kg chassis need the headroom.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(OpenSSL REQUIRED)  # SHA-256 of datasets for provenance and the determinism test
+
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/cmake/version.h.in
+               ${CMAKE_CURRENT_BINARY_DIR}/generated/whiskerbench/version.h)
+
+# The folders are the architecture: each one library, each depending only on folders below it.
+#   physics <- whisker_model <- robot_model <- replay
+add_subdirectory(physics)
+add_subdirectory(whisker_model)
+add_subdirectory(robot_model)
+add_subdirectory(replay)
+add_subdirectory(apps)
+
+if(WB_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+if(WB_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,2 @@
+add_executable(whiskerbench whiskerbench.cc simulate_command.cc)
+target_link_libraries(whiskerbench PRIVATE wb_robot_model wb_replay CLI11::CLI11 OpenSSL::Crypto)

@@ -1,0 +1,13 @@
+#pragma once
+
+// Subcommands of the whiskerbench program; each registers its options and the
+// callback that runs it.
+
+#include <CLI/CLI.hpp>
+
+namespace wb {
+
+void AddSimulateCommand(CLI::App& app);
+void AddTracksCommand(CLI::App& app);
+
+}  // namespace wb

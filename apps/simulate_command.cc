@@ -1,0 +1,132 @@
+#include <openssl/evp.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "apps/commands.h"
+#include "replay/dataset_writer.h"
+#include "robot_model/simulation.h"
+#include "whiskerbench/version.h"
+
+namespace wb {
+
+namespace {
+
+std::string Sha256OfFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read '" + path + "' to hash it");
+  std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> ctx(EVP_MD_CTX_new(), EVP_MD_CTX_free);
+  EVP_DigestInit_ex(ctx.get(), EVP_sha256(), nullptr);
+  std::vector<char> buffer(1 << 16);
+  while (in.read(buffer.data(), static_cast<std::streamsize>(buffer.size())) || in.gcount() > 0) {
+    EVP_DigestUpdate(ctx.get(), buffer.data(), static_cast<size_t>(in.gcount()));
+  }
+  unsigned char digest[EVP_MAX_MD_SIZE];
+  unsigned int length = 0;
+  EVP_DigestFinal_ex(ctx.get(), digest, &length);
+  std::ostringstream hex;
+  for (unsigned int i = 0; i < length; ++i) hex << std::hex << std::setw(2) << std::setfill('0') << int(digest[i]);
+  return hex.str();
+}
+
+struct SimulateArgs {
+  SimulationOptions options;
+  std::string output;
+  std::string readout = "12bit";
+  bool quiet = false;
+};
+
+void RunSimulate(SimulateArgs& args) {
+  SimulationOptions& options = args.options;
+  options.hall.fast_8bit_readout = args.readout == "8bit";
+  ValidateSimulationOptions(options);  // bad track, loops or rates fail before any work
+
+  DatasetInfo info;
+  info.seed = options.seed;
+  info.track = options.track.name;
+  info.loops = options.track.loops;
+  info.sensor_rate_hz = options.sensor_rate_hz;
+  info.mounts = MakeRm3WhiskerLayout(options.robot.layout);
+  info.hall_lsb_mT = static_cast<float>(options.hall.lsb_mT);
+  info.library = std::string("whiskerbench ") + WHISKERBENCH_VERSION;
+  info.metadata["parameters"] = SimulationOptionsToJson(options).dump();
+  DatasetWriter writer(args.output, info);  // an unwritable path fails here, before simulating
+
+  const auto start = std::chrono::steady_clock::now();
+  const SimulationStats stats = Simulate(
+      options, [&](const SimFrame& frame) { writer.Write(frame); },
+      [&](double fraction) {
+        if (args.quiet) return;
+        std::fprintf(stderr, "\rsimulating %s: %5.1f %%", options.track.name.c_str(), 100.0 * fraction);
+        std::fflush(stderr);
+      });
+  writer.Close();
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!args.quiet) std::fprintf(stderr, "\n");
+
+  std::printf("dataset      %s\n", args.output.c_str());
+  std::printf("sha256       %s\n", Sha256OfFile(args.output).c_str());
+  std::printf("track        %s, %d loop(s), seed %llu\n", options.track.name.c_str(), options.track.loops,
+              static_cast<unsigned long long>(options.seed));
+  std::printf("frames       %lld at %g Hz, %lld physics steps\n", static_cast<long long>(stats.frames),
+              options.sensor_rate_hz, static_cast<long long>(stats.physics_ticks));
+  std::printf("simulated    %.1f s in %.1f s wall (%.1fx real time)\n", stats.simulated_s, wall_s,
+              stats.simulated_s / wall_s);
+  std::printf("tracking     max %.3f m from the reference track\n", stats.max_track_error_m);
+  std::printf("odometry     RMSE at the end of each loop:");
+  for (double rmse : stats.odom_rmse_at_loop_end_m) std::printf(" %.3f", rmse);
+  std::printf(" m\n");
+}
+
+}  // namespace
+
+void AddSimulateCommand(CLI::App& app) {
+  auto args = std::make_shared<SimulateArgs>();
+  CLI::App* cmd = app.add_subcommand("simulate", "Simulate the RM3 on a track and write a dataset (MCAP, ROS 2)");
+  cmd->add_option("--track", args->options.track.name, "Track: line, circle, u_shape, eight, random, spin")
+      ->capture_default_str();
+  cmd->add_option("--loops", args->options.track.loops,
+                  "Loops of the track (random: number of elements; spin: pairs of full turns)")
+      ->capture_default_str();
+  cmd->add_option("--seed", args->options.seed, "Master seed of every noise source")->capture_default_str();
+  cmd->add_option("-o,--output", args->output, "Dataset file to write (.mcap)")->required();
+  cmd->add_option("--rate", args->options.sensor_rate_hz,
+                  "Sensor frame rate in Hz (the real RM3 driver publishes at 20)")
+      ->capture_default_str();
+  cmd->add_option("--readout", args->readout, "TLV493D readout: 12bit, or 8bit (the RM3 fast mode)")
+      ->check(CLI::IsMember({"12bit", "8bit"}))
+      ->capture_default_str();
+  cmd->add_option("--floor-roughness", args->options.arena.floor.roughness_stddev_m,
+                  "Standard deviation of a seeded heightfield floor in metres (0 = flat)")
+      ->check(CLI::Range(0.0, 0.05))
+      ->capture_default_str();
+  cmd->add_option("--duration", args->options.max_duration_s,
+                  "Stop after this many simulated seconds (0 = the whole track)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_flag("-q,--quiet", args->quiet, "No progress output");
+  cmd->callback([args] { RunSimulate(*args); });
+}
+
+void AddTracksCommand(CLI::App& app) {
+  auto loops = std::make_shared<int>(3);
+  CLI::App* cmd = app.add_subcommand("tracks", "List the tracks with their length and duration");
+  cmd->add_option("--loops", *loops, "Loops per track")->capture_default_str();
+  cmd->callback([loops] {
+    std::printf("%-8s %10s %12s\n", "track", "length_m", "duration_s");
+    for (const std::string& name : TrackNames()) {
+      TrackOptions options;
+      options.name = name;
+      options.loops = *loops;
+      const Track track = MakeTrack(options);
+      std::printf("%-8s %10.2f %12.1f\n", name.c_str(), track.length_m(), track.duration_s());
+    }
+  });
+}
+
+}  // namespace wb

@@ -1,0 +1,9 @@
+add_library(wb_robot_model
+  kinematics.cc
+  odometry.cc
+  path_follower.cc
+  rm3_robot.cc
+  simulation.cc
+  tracks.cc
+)
+target_link_libraries(wb_robot_model PUBLIC wb_whisker_model nlohmann_json::nlohmann_json)

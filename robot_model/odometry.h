@@ -1,0 +1,69 @@
+#pragma once
+
+// What the robot measures about its own motion, and the odometry it computes
+// from it (shared/reference/physics.md section 11):
+//  - screw speeds from the motor encoders: true speed + white noise, reported
+//    as integer RPM (RM3 MotorModuleCommand/feedback use integer motor_rpm);
+//  - an IMU (Kalibr / rotors_simulator model, section 11.2): white noise,
+//    turn-on bias and bias random walk on gyro and accelerometer;
+//  - odometry: measured screw speeds through the nominal forward kinematics
+//    (section 3.4) for the body velocity, heading from the gyro, as the RM3
+//    state estimator does with useImu; the gyro bias is estimated while the
+//    robot stands still at the start and subtracted.
+// Drift therefore comes from the physics (screw slip, the kinematic model's
+// mismatch with the real screw placement) and from the sensors' noise. The
+// default noise levels are calibrated so that odometry RMSE after 3 loops lands
+// near the thesis phase-1 levels (docs/odometry.md gives the measurement).
+
+#include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
+
+#include "physics/random.h"
+#include "robot_model/kinematics.h"
+#include "robot_model/sim_frame.h"
+
+namespace wb {
+
+struct OdometryNoiseOptions {
+  // Encoder speed noise per sample, before rounding to integer RPM.
+  double encoder_noise_rpm = 0.5;
+  bool encoder_integer_rpm = true;
+  // Gyro (ADIS16448 values of rotors_simulator gazebo_imu_plugin.h, physics.md 11.2;
+  // the RM3 Gazebo model's 2e-4 rad/s is far too optimistic for a BNO080).
+  double gyro_noise_density_radps_sqrt_hz = 3.39e-4;
+  double gyro_random_walk_radps2_sqrt_hz = 3.88e-5;
+  double gyro_turn_on_bias_radps = 8.73e-3;  // 0.5 deg/s
+  // Accelerometer (same source).
+  double accel_noise_density_mps2_sqrt_hz = 4e-3;
+  double accel_random_walk_mps3_sqrt_hz = 6e-3;
+  double accel_turn_on_bias_mps2 = 0.196;
+};
+
+class OdometrySensors {
+ public:
+  OdometrySensors(uint64_t seed, const OdometryNoiseOptions& noise, const ScrewKinematics& nominal,
+                  const Eigen::Isometry3d& T_world_start);
+
+  // One sensor frame. Inputs are the truth: screw speeds [FR, RR, RL, FL] in
+  // rad/s, angular velocity and specific force (a - g) in the robot frame.
+  // `standing_still`: the start-up phase in which the gyro bias is estimated.
+  // Fills the measurement and odometry fields of `frame`.
+  void Update(double dt_s, const std::array<double, kNumScrews>& screw_true_radps,
+              const Eigen::Vector3d& w_true_robot_radps, const Eigen::Vector3d& specific_force_robot_mps2,
+              bool standing_still, SimFrame* frame);
+
+ private:
+  OdometryNoiseOptions noise_;
+  ScrewKinematics nominal_;
+  std::array<RandomStream, kNumScrews> encoder_rng_;
+  RandomStream gyro_noise_rng_, gyro_bias_rng_, accel_noise_rng_, accel_bias_rng_;
+  Eigen::Vector3d gyro_bias_radps_, accel_bias_mps2_;
+  // Odometry state, odom frame = world frame at the start.
+  Eigen::Vector2d position_m_;
+  double yaw_rad_;
+  double bias_sum_radps_ = 0.0;
+  int bias_samples_ = 0;
+};
+
+}  // namespace wb

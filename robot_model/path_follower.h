@@ -1,0 +1,25 @@
+#pragma once
+
+// Drives the robot along a Track: feed-forward twist of the reference plus
+// proportional feedback on the pose error, in the robot frame (the RM3 is
+// omnidirectional, so x, y and yaw are corrected independently). It watches the
+// ground truth, like a tele-operator standing beside the field: the track is
+// what the robot really drives, and odometry drifts away from it.
+
+#include "robot_model/kinematics.h"
+#include "robot_model/tracks.h"
+
+namespace wb {
+
+struct FollowerOptions {
+  double position_gain_per_s = 1.5;
+  double yaw_gain_per_s = 2.0;
+  double max_speed_mps = 0.35;     // the screws' useful range at 30 deg helix (about 75 RPM)
+  double max_yaw_rate_radps = 0.8;
+};
+
+double WrapAngle(double angle_rad);
+
+Twist2 FollowTrack(const TrackSample& reference, const Pose2& actual, const FollowerOptions& options);
+
+}  // namespace wb

@@ -1,0 +1,27 @@
+# The command line as a user meets it: bad input fails clearly, a real dataset
+# opens in independent readers.
+set(expect_failure ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.sh)
+add_test(NAME cli.unknown_track_is_rejected
+         COMMAND ${expect_failure} "unknown track 'zigzag'" $<TARGET_FILE:whiskerbench> simulate --track zigzag -o ${CMAKE_CURRENT_BINARY_DIR}/never.mcap)
+add_test(NAME cli.fewer_than_one_loop_is_rejected
+         COMMAND ${expect_failure} "loops must be at least 1" $<TARGET_FILE:whiskerbench> simulate --loops 0 -o ${CMAKE_CURRENT_BINARY_DIR}/never.mcap)
+add_test(NAME cli.unwritable_output_is_rejected
+         COMMAND ${expect_failure} "cannot create '/nonexistent-dir/out.mcap" $<TARGET_FILE:whiskerbench> simulate --duration 1 -o /nonexistent-dir/out.mcap)
+add_test(NAME cli.every_subcommand_has_help COMMAND $<TARGET_FILE:whiskerbench> simulate --help)
+set_tests_properties(cli.unknown_track_is_rejected cli.fewer_than_one_loop_is_rejected cli.unwritable_output_is_rejected
+                     cli.every_subcommand_has_help PROPERTIES LABELS unit)
+
+set(simulated ${CMAKE_CURRENT_BINARY_DIR}/simulated_line.mcap)
+add_test(NAME cli.simulate_writes_a_dataset
+         COMMAND $<TARGET_FILE:whiskerbench> simulate --track line --duration 12 --quiet -o ${simulated})
+set_tests_properties(cli.simulate_writes_a_dataset PROPERTIES FIXTURES_SETUP simulated_dataset LABELS integration)
+get_filename_component(WB_NODE_TESTS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../node ABSOLUTE)
+find_program(NODE_EXECUTABLE node)
+if(NODE_EXECUTABLE AND EXISTS ${WB_NODE_TESTS_DIR}/node_modules)
+  add_test(NAME cli.independent_reader_opens_a_simulated_dataset
+           COMMAND ${NODE_EXECUTABLE} ${WB_NODE_TESTS_DIR}/read_dataset.mjs ${simulated})
+  set_tests_properties(cli.independent_reader_opens_a_simulated_dataset PROPERTIES
+                       FIXTURES_REQUIRED simulated_dataset LABELS integration)
+else()
+  message(STATUS "cli.independent_reader_opens_a_simulated_dataset skipped: node or tests/node/node_modules missing")
+endif()

@@ -1,0 +1,153 @@
+// Independent check of a whiskerbench dataset with the npm MCAP/CDR readers
+// (shared/reference/formats.md section 10), i.e. code that shares nothing
+// with replay/: opens the file with @mcap/core's indexed reader and its
+// stream reader (CRCs validated), decodes every message with
+// @foxglove/rosmsg2-serialization from the embedded ros2msg schemas and
+// checks values that docs/dataset.md promises. Exits non-zero on failure.
+//
+// Usage: node read_dataset.mjs <file.mcap>
+
+import { McapIndexedReader, McapStreamReader } from "@mcap/core";
+import { parse } from "@foxglove/rosmsg";
+import { MessageReader } from "@foxglove/rosmsg2-serialization";
+import { open, readFile } from "node:fs/promises";
+
+const kNumWhiskers = 64;
+const failures = [];
+function check(condition, what) {
+  if (!condition) failures.push(what);
+}
+
+async function main(path) {
+  // --- Indexed reader: summary, chunk indexes, message indexes.
+  const handle = await open(path, "r");
+  const readable = {
+    size: async () => BigInt((await handle.stat()).size),
+    read: async (offset, length) => {
+      const buffer = new Uint8Array(Number(length));
+      const { bytesRead } = await handle.read(buffer, 0, buffer.length, Number(offset));
+      if (bytesRead !== buffer.length) throw new Error(`short read at ${offset}`);
+      return buffer;
+    },
+  };
+  const indexed = await McapIndexedReader.Initialize({ readable });
+  check(indexed.header.profile === "ros2", `profile is '${indexed.header.profile}', expected 'ros2'`);
+  check(indexed.chunkIndexes.length > 0, "no chunk indexes: file is not indexed");
+  check(indexed.statistics !== undefined, "no Statistics record");
+  check(indexed.dataSectionCrc !== undefined && indexed.dataSectionCrc !== 0, "DataEnd has no data section CRC");
+
+  const readers = new Map();  // schema id -> MessageReader
+  for (const [id, schema] of indexed.schemasById) {
+    check(schema.encoding === "ros2msg", `schema ${schema.name}: encoding '${schema.encoding}'`);
+    readers.set(id, new MessageReader(parse(new TextDecoder().decode(schema.data), { ros2: true })));
+  }
+
+  const byTopic = new Map();  // topic -> { channel, count, first decoded message }
+  for (const channel of indexed.channelsById.values()) {
+    check(channel.messageEncoding === "cdr", `${channel.topic}: message encoding '${channel.messageEncoding}'`);
+    byTopic.set(channel.topic, { channel, count: 0, first: undefined });
+  }
+  const decodedSchemas = new Set();
+  for await (const message of indexed.readMessages({ validateCrcs: true })) {
+    const channel = indexed.channelsById.get(message.channelId);
+    const entry = byTopic.get(channel.topic);
+    const decoded = readers.get(channel.schemaId).readMessage(message.data);  // every message decodes
+    decodedSchemas.add(channel.schemaId);
+    if (entry.count === 0) entry.first = decoded;
+    entry.count += 1;
+    const stamp = BigInt(decoded.header?.stamp?.sec ?? decoded.transforms[0].header.stamp.sec) * 1000000000n +
+                  BigInt(decoded.header?.stamp?.nanosec ?? decoded.transforms[0].header.stamp.nanosec);
+    check(stamp === message.logTime && message.logTime === message.publishTime,
+          `${channel.topic}: header stamp ${stamp}, log_time ${message.logTime}, publish_time ${message.publishTime} differ`);
+  }
+  check(decodedSchemas.size === indexed.schemasById.size, "some schema has no decoded message");
+  for (const [topic, entry] of byTopic) {
+    check(entry.count > 0, `${topic}: no messages`);
+    const expected = indexed.statistics?.channelMessageCounts.get(entry.channel.id);
+    check(BigInt(entry.count) === expected, `${topic}: read ${entry.count} messages, statistics say ${expected}`);
+  }
+
+  // --- Stream reader: the same file front to back, chunk CRCs validated.
+  const stream = new McapStreamReader({ validateCrcs: true });
+  stream.append(await readFile(path));
+  const streamCounts = new Map();
+  for (let record; (record = stream.nextRecord()); ) {
+    if (record.type === "Message") {
+      streamCounts.set(record.channelId, (streamCounts.get(record.channelId) ?? 0) + 1);
+    }
+  }
+  check(stream.done(), "stream reader did not reach a valid footer");
+  for (const { channel, count } of byTopic.values()) {
+    check(streamCounts.get(channel.id) === count,
+          `${channel.topic}: stream reader saw ${streamCounts.get(channel.id)} messages, indexed ${count}`);
+  }
+
+  // --- Values (docs/dataset.md).
+  const first = (topic) => {
+    const entry = byTopic.get(topic);
+    check(entry !== undefined, `missing topic ${topic}`);
+    return entry?.first ?? {};
+  };
+  const odom = first("/odom");
+  check(odom.header?.frame_id === "odom" && odom.child_frame_id === "base_link", "/odom frame ids");
+  check(odom.twist?.covariance?.[0] === 0.025 && odom.twist?.covariance?.[35] === 0.05, "/odom twist covariance");
+  const truth = first("/ground_truth/odom");
+  check(truth.header?.frame_id === "world" && truth.child_frame_id === "base_link_gt", "/ground_truth/odom frame ids");
+  const imu = first("/imu");
+  check(imu.header?.frame_id === "base_link" && imu.orientation_covariance?.[0] === -1, "/imu frame id / REP-145 marker");
+  const joints = first("/screws/joint_states");
+  check(JSON.stringify(joints.name) === JSON.stringify(["FR", "RR", "RL", "FL"]), "/screws/joint_states names");
+  check(joints.position?.length === 4 && joints.velocity?.length === 4, "/screws/joint_states arrays");
+  check(first("/screws/command").velocity?.length === 4, "/screws/command velocity");
+  const tf = first("/tf");
+  check(tf.transforms?.length === 2 && tf.transforms[0].child_frame_id === "base_link", "/tf transforms");
+  const tfStatic = first("/tf_static");
+  check(tfStatic.transforms?.length === kNumWhiskers, `/tf_static has ${tfStatic.transforms?.length} transforms`);
+  check(tfStatic.transforms?.[63]?.child_frame_id === "whisker_63" &&
+        tfStatic.transforms?.[0]?.header.frame_id === "base_link", "/tf_static frame ids");
+  check(byTopic.get("/tf_static")?.channel.metadata.get("offered_qos_profiles")?.includes("durability: 1"),
+        "/tf_static QoS is not transient_local");
+  const hall = first("/whiskers/hall");
+  for (const axis of ["bx_lsb", "by_lsb", "bz_lsb"]) {
+    check(hall[axis]?.length === kNumWhiskers, `/whiskers/hall ${axis} has ${hall[axis]?.length} entries`);
+  }
+  check(Math.abs(hall.lsb_mt - 0.098) < 1e-6, `/whiskers/hall lsb_mt ${hall.lsb_mt}`);
+  const whiskers = first("/whiskers/truth");
+  check(whiskers.tip_robot?.length === kNumWhiskers && whiskers.in_contact?.length === kNumWhiskers &&
+        whiskers.deflection_x_rad?.length === kNumWhiskers, "/whiskers/truth array sizes");
+
+  // --- Metadata.
+  const metadata = [];
+  for await (const record of indexed.readMetadata({ name: "whiskerbench" })) metadata.push(record);
+  check(metadata.length === 1, `${metadata.length} 'whiskerbench' metadata records, expected 1`);
+  const entries = metadata[0]?.metadata ?? new Map();
+  for (const key of ["format_version", "seed", "track", "loops", "sensor_rate_hz", "library", "hall_lsb_mT"]) {
+    check(entries.has(key), `metadata key '${key}' missing`);
+  }
+  const layout = JSON.parse(entries.get("whisker_layout") ?? "{}");
+  check(layout.whiskers?.length === kNumWhiskers, "metadata whisker_layout does not list 64 whiskers");
+
+  await handle.close();
+
+  console.log(`${path}: library '${indexed.header.library}', ${indexed.chunkIndexes.length} chunks, ` +
+              `${indexed.statistics?.messageCount} messages`);
+  for (const [topic, { channel, count }] of byTopic) {
+    console.log(`  ${topic.padEnd(22)} ${indexed.schemasById.get(channel.schemaId).name.padEnd(36)} ${count}`);
+  }
+}
+
+const path = process.argv[2];
+if (!path) {
+  console.error("usage: node read_dataset.mjs <file.mcap>");
+  process.exit(2);
+}
+try {
+  await main(path);
+} catch (error) {
+  failures.push(`exception: ${error?.stack ?? error}`);
+}
+if (failures.length > 0) {
+  console.error(`FAILED (${failures.length}):\n  ${failures.join("\n  ")}`);
+  process.exit(1);
+}
+console.log("OK");

@@ -1,0 +1,102 @@
+#include "robot_model/simulation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "replay/dataset_writer.h"
+
+namespace wb {
+namespace {
+
+struct BandCase {
+  const char* track;
+  // Thesis phase-1 odometry RMSE after 3 loops, averaged over the configurations
+  // (shared/seeds/001, Appendices 2-9; the levels the simulation issue names).
+  double thesis_odom_rmse_m;
+};
+
+class ThreeLoopRun : public ::testing::TestWithParam<BandCase> {};
+
+TEST_P(ThreeLoopRun, FollowsTheTrackWithinTenCentimetresAndOdometryDriftsLikeTheThesisRobot) {
+  SimulationOptions options;
+  options.track.name = GetParam().track;
+  options.track.loops = 3;
+  const SimulationStats stats = Simulate(options, [](const SimFrame&) {});
+  EXPECT_LT(stats.max_track_error_m, 0.1);
+  ASSERT_EQ(stats.odom_rmse_at_loop_end_m.size(), 3u);
+  const double rmse = stats.odom_rmse_at_loop_end_m.back();
+  EXPECT_GT(rmse, GetParam().thesis_odom_rmse_m / 1.5) << "odometry RMSE " << rmse << " m";
+  EXPECT_LT(rmse, GetParam().thesis_odom_rmse_m * 1.5) << "odometry RMSE " << rmse << " m";
+}
+
+INSTANTIATE_TEST_SUITE_P(ThesisTracks, ThreeLoopRun,
+                         ::testing::Values(BandCase{"line", 0.22}, BandCase{"u_shape", 0.29},
+                                           BandCase{"circle", 0.48}, BandCase{"eight", 0.70}),
+                         [](const ::testing::TestParamInfo<BandCase>& info) { return std::string(info.param.track); });
+
+TEST(Simulation, FollowerKeepsTheRandomTrackAndTheSpinWithinTenCentimetres) {
+  for (const char* name : {"random", "spin"}) {
+    SimulationOptions options;
+    options.track.name = name;
+    options.track.loops = name == std::string("random") ? 2 : 1;
+    options.seed = 3;
+    EXPECT_LT(Simulate(options, [](const SimFrame&) {}).max_track_error_m, 0.1) << name;
+  }
+}
+
+std::string ReadBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// Simulates the first 12 s of the line track (reaching the first box) into a dataset.
+std::string SimulateToDataset(uint64_t seed, const std::string& path) {
+  SimulationOptions options;
+  options.track.name = "line";
+  options.seed = seed;
+  options.max_duration_s = 12.0;
+  DatasetInfo info;
+  info.seed = seed;
+  info.track = options.track.name;
+  info.loops = options.track.loops;
+  info.mounts = MakeRm3WhiskerLayout(options.robot.layout);
+  info.library = "whiskerbench test";
+  info.metadata["parameters"] = SimulationOptionsToJson(options).dump();
+  DatasetWriter writer(path, info);
+  int contacts = 0;
+  Simulate(options, [&](const SimFrame& frame) {
+    writer.Write(frame);
+    for (bool c : frame.in_contact) contacts += c;
+  });
+  writer.Close();
+  EXPECT_GT(contacts, 0) << "the run should reach the first box";
+  const std::string bytes = ReadBytes(path);
+  std::remove(path.c_str());
+  return bytes;
+}
+
+TEST(Simulation, SameSeedGivesAByteIdenticalDatasetAndAnotherSeedAnother) {
+  const std::string dir = ::testing::TempDir();
+  const std::string a = SimulateToDataset(7, dir + "/determinism_a.mcap");
+  const std::string b = SimulateToDataset(7, dir + "/determinism_b.mcap");
+  const std::string c = SimulateToDataset(8, dir + "/determinism_c.mcap");
+  ASSERT_GT(a.size(), 100000u);
+  EXPECT_TRUE(a == b) << "same seed, different bytes";
+  EXPECT_FALSE(a == c) << "another seed, same bytes";
+}
+
+TEST(Simulation, SensorRateThatDoesNotDivideThePhysicsRateIsRejected) {
+  SimulationOptions options;
+  options.sensor_rate_hz = 30.0;
+  EXPECT_THROW(ValidateSimulationOptions(options), std::invalid_argument);
+  options.sensor_rate_hz = 20.0;
+  EXPECT_NO_THROW(ValidateSimulationOptions(options));
+}
+
+}  // namespace
+}  // namespace wb

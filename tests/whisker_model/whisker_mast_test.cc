@@ -1,0 +1,105 @@
+#include "whisker_model/whisker_mast.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "physics/arena.h"
+
+namespace wb {
+namespace {
+
+// A fixed base (static body) carrying one mast that hangs along world -z.
+struct MastRig {
+  explicit MastRig(double gravity_mps2, MastOptions options = {}) : world(MakeWorldOptions(gravity_mps2)) {
+    auto* base_shape = world.AdoptShape(std::make_unique<btBoxShape>(btVector3(0.05, 0.05, 0.05)));
+    base = world.AddBody("base", base_shape, 0.0, btTransform(btQuaternion::getIdentity(), btVector3(0, 0, 1.0)),
+                         kGroupRobot, 0);
+    const btTransform T_base_whisker(btQuaternion(btVector3(1, 0, 0), M_PI), btVector3(0, 0, -0.06));
+    mast = std::make_unique<WhiskerMast>(world, base, T_base_whisker, WhiskerMount{}, options, 0);
+    mast->SetActive(world, true);
+  }
+  static WorldOptions MakeWorldOptions(double gravity_mps2) {
+    WorldOptions o;
+    o.gravity_mps2 = gravity_mps2;
+    return o;
+  }
+  // Pushes the tip with `force_N`, always perpendicular to the mast, in the
+  // whisker x-z plane, so the lever arm is the full mast length.
+  void StepWithTipForce(double force_N) {
+    const btTransform T_world_pivot = base->getWorldTransform() *
+                                      btTransform(btQuaternion(btVector3(1, 0, 0), M_PI), btVector3(0, 0, -0.06));
+    const Eigen::Vector3d u = mast->MastDirWhisker();
+    const btVector3 u_world = T_world_pivot.getBasis() * btVector3(u.x(), u.y(), u.z());
+    const btVector3 x_world = T_world_pivot.getBasis().getColumn(0);
+    const btVector3 push = (x_world - x_world.dot(u_world) * u_world).normalized() * force_N;
+    const btVector3 tip = T_world_pivot.getOrigin() + 0.15 * u_world;
+    mast->body()->applyForce(push, tip - mast->body()->getCenterOfMassPosition());
+    world.Step();
+  }
+  World world;
+  btRigidBody* base = nullptr;
+  std::unique_ptr<WhiskerMast> mast;
+};
+
+TEST(WhiskerMast, TipForceSettlesWithinFivePercentOfTheStaticAngle) {
+  MastRig rig(0.0);
+  const double force_N = 1.0;
+  for (int i = 0; i < 3000; ++i) rig.StepWithTipForce(force_N);
+  // Rotation about whisker y tilts the tip towards +x: theta = F L / k.
+  const double expected_rad = force_N * 0.15 / rig.mast->stiffness_Nm_per_rad();
+  const double angle_rad = std::acos(rig.mast->MastDirWhisker().z());
+  EXPECT_NEAR(angle_rad, expected_rad, 0.05 * expected_rad);
+  EXPECT_GT(rig.mast->MastDirWhisker().x(), 0.0);
+}
+
+TEST(WhiskerMast, ReleasedMastReturnsToRest) {
+  MastRig rig(0.0);
+  for (int i = 0; i < 1000; ++i) rig.StepWithTipForce(1.0);
+  ASSERT_GT(std::acos(rig.mast->MastDirWhisker().z()), 0.1);
+  for (int i = 0; i < 1000; ++i) rig.world.Step();  // one second, critically damped at 31 Hz
+  EXPECT_LT(std::acos(std::min(1.0, rig.mast->MastDirWhisker().z())), 1e-3);
+  EXPECT_TRUE(rig.mast->IsSettled());
+}
+
+TEST(WhiskerMast, RestingMastSagsToTheClosedFormEquilibrium) {
+  // A mast pointing sideways (pivot axis tilted 90 deg) sags under gravity by
+  // m g L/2 / k; the resting pose must agree with the simulated one.
+  MastOptions options;
+  WorldOptions world_options;
+  World world(world_options);
+  auto* base_shape = world.AdoptShape(std::make_unique<btBoxShape>(btVector3(0.05, 0.05, 0.05)));
+  btRigidBody* base = world.AddBody("base", base_shape, 0.0, btTransform(btQuaternion::getIdentity(), btVector3(0, 0, 1)),
+                                    kGroupRobot, 0);
+  const btTransform T_base_whisker(btQuaternion(btVector3(1, 0, 0), M_PI / 2), btVector3(0, 0, 0));
+  WhiskerMast mast(world, base, T_base_whisker, WhiskerMount{}, options, 0);
+  const Eigen::Vector2d resting = mast.DeflectionRad();
+  EXPECT_NEAR(resting.norm(), options.mass_kg * 9.81 * 0.075 / options.stiffness_Nm_per_rad, 2e-3);
+  mast.SetActive(world, true);
+  for (int i = 0; i < 2000; ++i) world.Step();
+  EXPECT_NEAR((mast.DeflectionRad() - resting).norm(), 0.0, 2e-4);
+}
+
+TEST(WhiskerMast, SpringBeyondBulletsStableLimitIsRefused) {
+  MastOptions options;
+  options.stiffness_Nm_per_rad = 100.0;  // Bullet would silently clamp it (physics.md 7.2)
+  EXPECT_THROW(MastRig(0.0, options), std::invalid_argument);
+}
+
+TEST(WhiskerMast, WakesUpWhenAnObstacleComesWithinReach) {
+  World world;
+  BuildArena(world, ThesisArenaLayout(), 1);
+  auto* base_shape = world.AdoptShape(std::make_unique<btBoxShape>(btVector3(0.05, 0.05, 0.05)));
+  // Pivot 0.19 m above the floor, above box 1 of the layout at (1.2, 0) (0.08 m tall).
+  btRigidBody* base = world.AddBody("base", base_shape, 0.0,
+                                    btTransform(btQuaternion::getIdentity(), btVector3(0.6, 0, 0.25)), kGroupRobot, 0);
+  const btTransform T_base_whisker(btQuaternion(btVector3(1, 0, 0), M_PI), btVector3(0, 0, -0.06));
+  WhiskerMast mast(world, base, T_base_whisker, WhiskerMount{}, MastOptions{}, 0);
+  EXPECT_FALSE(mast.CouldTouch(world.bullet()));  // bare floor, tip 4 cm above it
+  base->setWorldTransform(btTransform(btQuaternion::getIdentity(), btVector3(1.2, 0, 0.25)));
+  EXPECT_TRUE(mast.CouldTouch(world.bullet()));  // over the box
+}
+
+}  // namespace
+}  // namespace wb

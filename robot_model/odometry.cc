@@ -29,6 +29,7 @@ OdometrySensors::OdometrySensors(uint64_t seed, const OdometryNoiseOptions& nois
       accel_bias_rng_(seed, "imu/accel/bias") {
   gyro_bias_radps_ = GaussianVector(gyro_bias_rng_, noise_.gyro_turn_on_bias_radps);
   accel_bias_mps2_ = GaussianVector(accel_bias_rng_, noise_.accel_turn_on_bias_mps2);
+  gyro_scale_ = 1.0 + (gyro_bias_rng_.Uniform01() < 0.5 ? -1.0 : 1.0) * noise_.gyro_scale_error;
   position_m_ = T_world_start.translation().head<2>();
   yaw_rad_ = std::atan2(T_world_start.linear()(1, 0), T_world_start.linear()(0, 0));
 }
@@ -45,7 +46,7 @@ void OdometrySensors::Update(double dt_s, const std::array<double, kNumScrews>& 
   const double sqrt_dt = std::sqrt(dt_s);
   gyro_bias_radps_ += GaussianVector(gyro_bias_rng_, noise_.gyro_random_walk_radps2_sqrt_hz * sqrt_dt);
   accel_bias_mps2_ += GaussianVector(accel_bias_rng_, noise_.accel_random_walk_mps3_sqrt_hz * sqrt_dt);
-  frame->gyro_radps = w_true_robot_radps + gyro_bias_radps_ +
+  frame->gyro_radps = gyro_scale_ * w_true_robot_radps + gyro_bias_radps_ +
                       GaussianVector(gyro_noise_rng_, noise_.gyro_noise_density_radps_sqrt_hz / sqrt_dt);
   frame->accel_mps2 = specific_force_robot_mps2 + accel_bias_mps2_ +
                       GaussianVector(accel_noise_rng_, noise_.accel_noise_density_mps2_sqrt_hz / sqrt_dt);

@@ -34,6 +34,11 @@ struct OdometryNoiseOptions {
   double gyro_noise_density_radps_sqrt_hz = 3.39e-4;
   double gyro_random_walk_radps2_sqrt_hz = 3.88e-5;
   double gyro_turn_on_bias_radps = 8.73e-3;  // 0.5 deg/s
+  // Gyro sensitivity (scale-factor) error: MEMS gyros of the BNO080 class are
+  // specified to a few per cent. Each unit errs by this magnitude, the sign
+  // drawn from the seed; an error proportional to the angle turned is what
+  // makes turning tracks drift more than straight ones, as in the thesis.
+  double gyro_scale_error = 0.02;
   // Accelerometer (same source).
   double accel_noise_density_mps2_sqrt_hz = 4e-3;
   double accel_random_walk_mps3_sqrt_hz = 6e-3;
@@ -59,6 +64,7 @@ class OdometrySensors {
   std::array<RandomStream, kNumScrews> encoder_rng_;
   RandomStream gyro_noise_rng_, gyro_bias_rng_, accel_noise_rng_, accel_bias_rng_;
   Eigen::Vector3d gyro_bias_radps_, accel_bias_mps2_;
+  double gyro_scale_ = 1.0;
   // Odometry state, odom frame = world frame at the start.
   Eigen::Vector2d position_m_;
   double yaw_rad_;

@@ -50,12 +50,17 @@ struct Rm3Options {
   double support_stiffness_N_per_m = 15000.0;
   double support_damping_Ns_per_m = 460.0;
   double support_ray_reach_m = 0.05;  // how far below the drum the ground is still felt
-  // Screw-floor traction across the thread (peak coefficient) and the slip
-  // velocity at which it reaches 76 % (tanh(1)) of its peak.
+  // Screw-floor traction across the thread: peak coefficient, and the slip
+  // velocity at which it reaches 76 % (tanh 1) of its peak, i.e. how soft the
+  // floor shears under the thread (Bekker-Janosi: traction builds up with slip,
+  // physics.md 4.2). Friction of the thread sliding along itself (bulldozing).
+  // These terrain values are calibrated: with them the odometry, which knows
+  // nothing of slip, drifts as much as the thesis robot's did after 3 loops
+  // (docs/odometry.md); forward slip on flat floor is then about 8 %, lateral
+  // (rolling) slip below 1 %.
   double traction_coefficient = 0.6;
-  double traction_slip_velocity_mps = 0.02;
-  // Friction coefficient of the thread sliding along itself.
-  double thread_friction_coefficient = 0.12;
+  double traction_slip_velocity_mps = 0.05;
+  double thread_friction_coefficient = 0.3;
   double thread_slip_velocity_mps = 0.01;
   // Screw motors: first-order velocity loop.
   double motor_time_constant_s = 0.05;

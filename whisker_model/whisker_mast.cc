@@ -2,6 +2,7 @@
 
 #include "physics/conversions.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -174,9 +175,10 @@ Eigen::Vector3d WhiskerMast::MastDirWhisker() const {
 }
 
 Eigen::Vector2d WhiskerMast::DeflectionRad() const {
-  if (!active_) return EquilibriumRad();
-  hinge_->calculateTransforms();
-  return Eigen::Vector2d(hinge_->getAngle(0), hinge_->getAngle(1));
+  // Angles (a, b) of u = Rx(a) Ry(b) z = (sin b, -sin a cos b, cos a cos b),
+  // the same convention as HingeRotation, for active and resting masts alike.
+  const Eigen::Vector3d u = MastDirWhisker();
+  return Eigen::Vector2d(std::atan2(-u.y(), u.z()), std::asin(std::clamp(u.x(), -1.0, 1.0)));
 }
 
 std::array<bool, kNumWhiskers> MastContacts(btDiscreteDynamicsWorld& world,

@@ -80,7 +80,8 @@ class WhiskerMast {
   void SetActive(World& world, bool active);
   // Mast direction (unit, pivot to tip) in the whisker frame; (0, 0, 1) at rest.
   Eigen::Vector3d MastDirWhisker() const;
-  // Deflection as the hinge's RO_XYZ angles: about the whisker x axis, then y.
+  // Deflection angles (a, b) with mast direction u = Rx(a) Ry(b) z: about the
+  // whisker x axis, then y.
   Eigen::Vector2d DeflectionRad() const;
   // The effective (clamp-checked) spring and damping the hinge uses.
   double stiffness_Nm_per_rad() const { return stiffness_; }

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages whiskerbench needs, only those that are missing.
+set -euo pipefail
+packages=(build-essential cmake pkg-config libbullet-dev libeigen3-dev libcli11-dev nlohmann-json3-dev
+          libssl-dev zlib1g-dev libgtest-dev libbenchmark-dev)
+if [[ "${1:-}" == "--with-node" ]]; then
+  command -v node >/dev/null 2>&1 || packages+=(nodejs npm)
+fi
+missing=()
+for p in "${packages[@]}"; do
+  dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "installing Debian packages: ${missing[*]}"
+  sudo=""
+  [[ $(id -u) -ne 0 ]] && sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}"
+fi

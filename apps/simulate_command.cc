@@ -1,5 +1,7 @@
 #include <openssl/evp.h>
 
+#include <csignal>
+
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -34,6 +36,11 @@ std::string Sha256OfFile(const std::string& path) {
   return hex.str();
 }
 
+// Set by SIGINT/SIGTERM; the run stops at the next progress check and the
+// dataset writer removes its temporary file.
+volatile std::sig_atomic_t g_interrupted = 0;
+extern "C" void OnInterrupt(int) { g_interrupted = 1; }
+
 struct SimulateArgs {
   SimulationOptions options;
   std::string output;
@@ -57,10 +64,13 @@ void RunSimulate(SimulateArgs& args) {
   info.metadata["parameters"] = SimulationOptionsToJson(options).dump();
   DatasetWriter writer(args.output, info);  // an unwritable path fails here, before simulating
 
+  std::signal(SIGINT, OnInterrupt);
+  std::signal(SIGTERM, OnInterrupt);
   const auto start = std::chrono::steady_clock::now();
   const SimulationStats stats = Simulate(
       options, [&](const SimFrame& frame) { writer.Write(frame); },
       [&](double fraction) {
+        if (g_interrupted) throw std::runtime_error("interrupted; no dataset written to '" + args.output + "'");
         if (args.quiet) return;
         std::fprintf(stderr, "\rsimulating %s: %5.1f %%", options.track.name.c_str(), 100.0 * fraction);
         std::fflush(stderr);

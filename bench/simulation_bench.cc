@@ -1,6 +1,6 @@
 // Simulated seconds per wall second: the 3-loop circle with all 64 whiskers,
 // one core (the simulation is single-threaded). Run:
-//   build/bench/simulation_bench --benchmark_min_time=1x
+//   build/bench/simulation_bench --benchmark_min_time=0.1
 // Figures: docs/performance.md.
 
 #include <benchmark/benchmark.h>

@@ -38,7 +38,7 @@ struct OdometryNoiseOptions {
   // specified to a few per cent. Each unit errs by this magnitude, the sign
   // drawn from the seed; an error proportional to the angle turned is what
   // makes turning tracks drift more than straight ones, as in the thesis.
-  double gyro_scale_error = 0.02;
+  double gyro_scale_error = 0.015;
   // Accelerometer (same source).
   double accel_noise_density_mps2_sqrt_hz = 4e-3;
   double accel_random_walk_mps3_sqrt_hz = 6e-3;

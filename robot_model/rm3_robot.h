@@ -56,11 +56,11 @@ struct Rm3Options {
   // physics.md 4.2). Friction of the thread sliding along itself (bulldozing).
   // These terrain values are calibrated: with them the odometry, which knows
   // nothing of slip, drifts as much as the thesis robot's did after 3 loops
-  // (docs/odometry.md); forward slip on flat floor is then about 8 %, lateral
+  // (docs/odometry.md); forward slip on flat floor is then about 6 %, lateral
   // (rolling) slip below 1 %.
   double traction_coefficient = 0.6;
-  double traction_slip_velocity_mps = 0.05;
-  double thread_friction_coefficient = 0.3;
+  double traction_slip_velocity_mps = 0.045;
+  double thread_friction_coefficient = 0.25;
   double thread_slip_velocity_mps = 0.01;
   // Screw motors: first-order velocity loop.
   double motor_time_constant_s = 0.05;

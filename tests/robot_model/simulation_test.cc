@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -20,18 +21,28 @@ struct BandCase {
   double thesis_odom_rmse_m;
 };
 
+// Odometry drift is partly random (gyro noise and bias walk), so one seed says
+// little: the band applies to the mean over three seeds (docs/odometry.md
+// lists each seed).
+constexpr std::array<uint64_t, 3> kBandSeeds = {1, 2, 3};
+
 class ThreeLoopRun : public ::testing::TestWithParam<BandCase> {};
 
 TEST_P(ThreeLoopRun, FollowsTheTrackWithinTenCentimetresAndOdometryDriftsLikeTheThesisRobot) {
-  SimulationOptions options;
-  options.track.name = GetParam().track;
-  options.track.loops = 3;
-  const SimulationStats stats = Simulate(options, [](const SimFrame&) {});
-  EXPECT_LT(stats.max_track_error_m, 0.1);
-  ASSERT_EQ(stats.odom_rmse_at_loop_end_m.size(), 3u);
-  const double rmse = stats.odom_rmse_at_loop_end_m.back();
-  EXPECT_GT(rmse, GetParam().thesis_odom_rmse_m / 1.5) << "odometry RMSE " << rmse << " m";
-  EXPECT_LT(rmse, GetParam().thesis_odom_rmse_m * 1.5) << "odometry RMSE " << rmse << " m";
+  double rmse_sum = 0.0;
+  for (uint64_t seed : kBandSeeds) {
+    SimulationOptions options;
+    options.track.name = GetParam().track;
+    options.track.loops = 3;
+    options.seed = seed;
+    const SimulationStats stats = Simulate(options, [](const SimFrame&) {});
+    EXPECT_LT(stats.max_track_error_m, 0.1) << "seed " << seed;
+    ASSERT_EQ(stats.odom_rmse_at_loop_end_m.size(), 3u);
+    rmse_sum += stats.odom_rmse_at_loop_end_m.back();
+  }
+  const double rmse = rmse_sum / kBandSeeds.size();
+  EXPECT_GT(rmse, GetParam().thesis_odom_rmse_m / 1.5) << "mean odometry RMSE " << rmse << " m";
+  EXPECT_LT(rmse, GetParam().thesis_odom_rmse_m * 1.5) << "mean odometry RMSE " << rmse << " m";
 }
 
 INSTANTIATE_TEST_SUITE_P(ThesisTracks, ThreeLoopRun,

@@ -78,7 +78,7 @@ WhiskerMast::WhiskerMast(World& world, btRigidBody* robot_body, const btTransfor
 
 namespace {
 
-// Hinge angles (RO_XYZ: relative rotation Rx(a) * Ry(b)) to a rotation.
+// Deflection angles (a, b) to the relative rotation Rx(a) * Ry(b) of the mast.
 btMatrix3x3 HingeRotation(const Eigen::Vector2d& angles_rad) {
   return btMatrix3x3(btQuaternion(btVector3(1, 0, 0), angles_rad.x())) *
          btMatrix3x3(btQuaternion(btVector3(0, 1, 0), angles_rad.y()));

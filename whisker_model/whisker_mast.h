@@ -38,9 +38,9 @@ struct MastOptions {
   // robot a 5.7 N m/rad mast lifted 45 deg over a box edge pushes back with
   // about 25 N; with the 8-10 masts a box engages, that exceeds the screws'
   // traction (0.6 x 290 N) and the robot stalls. Measured on the circle track
-  // (docs/whiskers.md): stalls at 2.5 N m/rad and above, follows the track at
-  // 1.5 and below. 1.0 leaves margin, and a 5 N tip force at 45 deg is still a
-  // firm silicone hinge. The static deflection check holds for any value.
+  // (docs/whiskers.md): it strays 0.6 m or stalls from 2.0 N m/rad up, follows
+  // within 6 cm at 1.5 and 3 cm at 1.0. 1.0 leaves margin, and a 5 N tip force
+  // at 45 deg is still a firm silicone hinge.
   double stiffness_Nm_per_rad = 1.0;
   // Damping as a ratio of critical. RM3_gazebo's 2.0 N m s/rad is far above the
   // clamp I/dt = 0.15 (whisker.md section 6): we damp critically, so a released

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <ostream>
 #include <string>
 
 #include "replay/dataset_writer.h"
@@ -20,6 +21,8 @@ struct BandCase {
   // (shared/seeds/001, Appendices 2-9; the levels the simulation issue names).
   double thesis_odom_rmse_m;
 };
+
+void PrintTo(const BandCase& c, std::ostream* os) { *os << c.track << " (thesis " << c.thesis_odom_rmse_m << " m)"; }
 
 // Odometry drift is partly random (gyro noise and bias walk), so one seed says
 // little: the band applies to the mean over three seeds (docs/odometry.md

@@ -29,6 +29,7 @@ configure_file(${CMAKE_CURRENT_SOURCE_DIR}/cmake/version.h.in
 
 # The folders are the architecture: each one library, each depending only on folders below it.
 #   physics <- whisker_model <- robot_model <- replay
+# slam/ and golden/ join with their first code (their README.md says what goes there).
 add_subdirectory(physics)
 add_subdirectory(whisker_model)
 add_subdirectory(robot_model)

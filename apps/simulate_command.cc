@@ -112,8 +112,9 @@ void AddSimulateCommand(CLI::App& app) {
       ->check(CLI::IsMember({"12bit", "8bit"}))
       ->capture_default_str();
   cmd->add_option("--floor-roughness", args->options.arena.floor.roughness_stddev_m,
-                  "Standard deviation of a seeded heightfield floor in metres (0 = flat)")
-      ->check(CLI::Range(0.0, 0.05))
+                  "Standard deviation of a seeded heightfield floor in metres (0 = flat; up to 5 mm, "
+                  "the range the follower is tested on)")
+      ->check(CLI::Range(0.0, 0.005))
       ->capture_default_str();
   cmd->add_option("--duration", args->options.max_duration_s,
                   "Stop after this many simulated seconds (0 = the whole track)")

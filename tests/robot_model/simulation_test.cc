@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -102,6 +103,20 @@ TEST(Simulation, SameSeedGivesAByteIdenticalDatasetAndAnotherSeedAnother) {
   ASSERT_GT(a.size(), 100000u);
   EXPECT_TRUE(a == b) << "same seed, different bytes";
   EXPECT_FALSE(a == c) << "another seed, same bytes";
+}
+
+TEST(Simulation, RoughFloorOfFiveMillimetresIsFollowedWithinTenCentimetres) {
+  SimulationOptions options;
+  options.track.name = "line";
+  options.arena.floor.roughness_stddev_m = 0.005;
+  options.max_duration_s = 40.0;  // past the first two boxes and the turn-around
+  double lowest_z_m = 0.0;
+  const SimulationStats stats = Simulate(options, [&](const SimFrame& frame) {
+    lowest_z_m = std::min(lowest_z_m, frame.T_world_robot.translation().z());
+  });
+  EXPECT_LT(stats.max_track_error_m, 0.1);
+  // The robot rides on the heightfield: its base moves up and down with it.
+  EXPECT_LT(lowest_z_m, -0.008);
 }
 
 TEST(Simulation, SensorRateThatDoesNotDivideThePhysicsRateIsRejected) {

@@ -1,6 +1,7 @@
 add_library(wb_whisker_model
   hall_sensor.cc
   magnet_field.cc
+  whisker_inverse.cc
   whisker_layout.cc
   whisker_mast.cc
 )

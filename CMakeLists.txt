@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.22)
+cmake_minimum_required(VERSION 3.25)  # find_program(VALIDATOR), Debian 12 ships 3.25
 # C is enabled because CMake modules that Debian's PCL/VTK configs pull in (MPI) need it.
 project(whiskerbench VERSION 0.1.0 LANGUAGES C CXX)
 

@@ -4,7 +4,9 @@ add_library(wb_replay
   dataset_writer.cc
   mcap_reader.cc
   mcap_writer.cc
+  metrics.cc
   ros_messages.cc
+  trajectory.cc
 )
 # replay/ sees robot_model's plain-data headers (sim_frame.h, whisker_layout.h), never Bullet.
 target_include_directories(wb_replay PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)

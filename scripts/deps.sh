@@ -3,7 +3,10 @@
 set -euo pipefail
 packages=(build-essential cmake pkg-config libbullet-dev libeigen3-dev libcli11-dev nlohmann-json3-dev
           libssl-dev zlib1g-dev libgtest-dev libbenchmark-dev)
-if [[ "${1:-}" == "--with-node" ]]; then
+# --tests: also what the test suite's independent checks use (npm MCAP/CDR
+# readers on Node.js, numpy for the metrics cross-check).
+if [[ "${1:-}" == "--tests" ]]; then
+  packages+=(python3-numpy)
   command -v node >/dev/null 2>&1 || packages+=(nodejs npm)
 fi
 missing=()

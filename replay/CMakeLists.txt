@@ -1,6 +1,7 @@
 find_package(ZLIB REQUIRED)  # CRC-32 of MCAP chunks and data section
 add_library(wb_replay
   cdr.cc
+  dataset_reader.cc
   dataset_writer.cc
   mcap_reader.cc
   mcap_writer.cc

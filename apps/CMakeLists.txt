@@ -1,2 +1,2 @@
-add_executable(whiskerbench whiskerbench.cc simulate_command.cc)
-target_link_libraries(whiskerbench PRIVATE wb_robot_model wb_replay CLI11::CLI11 OpenSSL::Crypto)
+add_executable(whiskerbench whiskerbench.cc replay_command.cc simulate_command.cc)
+target_link_libraries(whiskerbench PRIVATE wb_robot_model wb_replay CLI11::CLI11)

@@ -9,5 +9,6 @@ namespace wb {
 
 void AddSimulateCommand(CLI::App& app);
 void AddTracksCommand(CLI::App& app);
+void AddReplayCommand(CLI::App& app);
 
 }  // namespace wb

@@ -1,5 +1,3 @@
-#include <openssl/evp.h>
-
 #include <csignal>
 
 #include <chrono>
@@ -12,29 +10,13 @@
 
 #include "apps/commands.h"
 #include "replay/dataset_writer.h"
+#include "replay/file_util.h"
 #include "robot_model/simulation.h"
 #include "whiskerbench/version.h"
 
 namespace wb {
 
 namespace {
-
-std::string Sha256OfFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read '" + path + "' to hash it");
-  std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> ctx(EVP_MD_CTX_new(), EVP_MD_CTX_free);
-  EVP_DigestInit_ex(ctx.get(), EVP_sha256(), nullptr);
-  std::vector<char> buffer(1 << 16);
-  while (in.read(buffer.data(), static_cast<std::streamsize>(buffer.size())) || in.gcount() > 0) {
-    EVP_DigestUpdate(ctx.get(), buffer.data(), static_cast<size_t>(in.gcount()));
-  }
-  unsigned char digest[EVP_MAX_MD_SIZE];
-  unsigned int length = 0;
-  EVP_DigestFinal_ex(ctx.get(), digest, &length);
-  std::ostringstream hex;
-  for (unsigned int i = 0; i < length; ++i) hex << std::hex << std::setw(2) << std::setfill('0') << int(digest[i]);
-  return hex.str();
-}
 
 // Set by SIGINT/SIGTERM; the run stops at the next progress check and the
 // dataset writer removes its temporary file.

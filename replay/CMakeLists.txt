@@ -3,12 +3,18 @@ add_library(wb_replay
   cdr.cc
   dataset_reader.cc
   dataset_writer.cc
+  estimator.cc
+  file_util.cc
   mcap_reader.cc
   mcap_writer.cc
   metrics.cc
+  replay_run.cc
   ros_messages.cc
   trajectory.cc
 )
-# replay/ sees robot_model's plain-data headers (sim_frame.h, whisker_layout.h), never Bullet.
+# replay/ uses the Bullet-free headers of the folders below it (sim_frame.h,
+# whisker_layout.h, whisker_inverse.h, whisker_configurations.h, tracks.h) and
+# never includes Bullet; linking their libraries brings Bullet's along.
 target_include_directories(wb_replay PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(wb_replay PUBLIC Eigen3::Eigen ZLIB::ZLIB nlohmann_json::nlohmann_json)
+target_link_libraries(wb_replay PUBLIC wb_robot_model Eigen3::Eigen ZLIB::ZLIB nlohmann_json::nlohmann_json
+                      OpenSSL::Crypto)

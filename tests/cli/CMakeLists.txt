@@ -25,3 +25,14 @@ if(NODE_EXECUTABLE AND EXISTS ${WB_NODE_TESTS_DIR}/node_modules)
 else()
   message(STATUS "cli.independent_reader_opens_a_simulated_dataset skipped: node or tests/node/node_modules missing")
 endif()
+
+add_test(NAME cli.replay_scores_a_simulated_dataset
+         COMMAND $<TARGET_FILE:whiskerbench> replay ${simulated} --config S2 --quiet -o ${CMAKE_CURRENT_BINARY_DIR}/replay_run)
+set_tests_properties(cli.replay_scores_a_simulated_dataset PROPERTIES FIXTURES_REQUIRED simulated_dataset
+                     PASS_REGULAR_EXPRESSION "odom_rmse_m" LABELS integration)
+add_test(NAME cli.replay_rejects_an_unknown_configuration
+         COMMAND ${expect_failure} "unknown whisker configuration 'N9'" $<TARGET_FILE:whiskerbench> replay ${simulated} --config N9 -o ${CMAKE_CURRENT_BINARY_DIR}/never)
+set_tests_properties(cli.replay_rejects_an_unknown_configuration PROPERTIES FIXTURES_REQUIRED simulated_dataset LABELS unit)
+add_test(NAME cli.replay_rejects_a_file_that_is_not_a_dataset
+         COMMAND ${expect_failure} "McapReader" $<TARGET_FILE:whiskerbench> replay ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.sh -o ${CMAKE_CURRENT_BINARY_DIR}/never)
+set_tests_properties(cli.replay_rejects_a_file_that_is_not_a_dataset PROPERTIES LABELS unit)

@@ -1,0 +1,48 @@
+#pragma once
+
+// The one small interface between the replay harness and a pose estimator
+// (odometry-only now; the thesis pipeline and our SLAM core later): an
+// estimator sees what the robot sees, frame by frame, never the simulator.
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace wb {
+
+// A whisker tip the inverse model puts in contact, in the robot frame.
+struct TipObservation {
+  int whisker = 0;
+  Eigen::Vector3d tip_robot_m = Eigen::Vector3d::Zero();
+};
+
+struct EstimatorFrame {
+  int64_t stamp_ns = 0;
+  Eigen::Isometry3d T_odom_robot = Eigen::Isometry3d::Identity();  // wheel-and-gyro odometry
+  Eigen::Vector3d gyro_radps = Eigen::Vector3d::Zero();
+  Eigen::Vector3d accel_mps2 = Eigen::Vector3d::Zero();
+  std::vector<TipObservation> contacts;  // enabled whiskers in contact only
+};
+
+class Estimator {
+ public:
+  virtual ~Estimator() = default;
+  virtual std::string name() const = 0;
+  // Consumes one frame and returns the current pose estimate T_world_robot
+  // (world = odometry frame at the start, which is the ground-truth frame at
+  // the start of every dataset).
+  virtual Eigen::Isometry3d Process(const EstimatorFrame& frame) = 0;
+  // The map so far: contact points in the world frame.
+  virtual std::vector<Eigen::Vector3d> Map() const = 0;
+};
+
+// Odometry as the estimate, contacts placed with it into a voxel map: the
+// baseline every SLAM must beat.
+std::unique_ptr<Estimator> MakeOdometryEstimator(double voxel_size_m);
+
+// "odometry"; throws std::invalid_argument for names not built yet.
+std::unique_ptr<Estimator> MakeEstimator(const std::string& name, double voxel_size_m);
+
+}  // namespace wb

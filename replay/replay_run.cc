@@ -1,0 +1,249 @@
+#include "replay/replay_run.h"
+
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "replay/dataset_reader.h"
+#include "replay/estimator.h"
+#include "replay/file_util.h"
+#include "replay/trajectory.h"
+#include "robot_model/tracks.h"
+#include "robot_model/whisker_configurations.h"
+#include "whiskerbench/version.h"
+
+namespace wb {
+
+namespace {
+
+// The sensor model the dataset was recorded with, from its "parameters" metadata
+// (robot_model SimulationOptionsToJson); defaults where a key is absent.
+void SensorModelFromParameters(const std::string& parameters_json, HallUnitGeometry* geometry,
+                               HallSensorOptions* options) {
+  if (parameters_json.empty()) return;
+  const nlohmann::json p = nlohmann::json::parse(parameters_json);
+  if (!p.contains("hall")) return;
+  const nlohmann::json& h = p["hall"];
+  options->noise_sigma_mT = h.value("noise_sigma_mT", options->noise_sigma_mT);
+  options->lsb_mT = h.value("lsb_mT", options->lsb_mT);
+  options->linear_range_mT = h.value("linear_range_mT", options->linear_range_mT);
+  options->fast_8bit_readout = h.value("fast_8bit_readout", options->fast_8bit_readout);
+  geometry->magnet.diameter_m = h.value("magnet_diameter_m", geometry->magnet.diameter_m);
+  geometry->magnet.height_m = h.value("magnet_height_m", geometry->magnet.height_m);
+  geometry->magnet.polarization_T = h.value("polarization_T", geometry->magnet.polarization_T);
+  geometry->pivot_to_magnet_centre_m = h.value("pivot_to_magnet_centre_m", geometry->pivot_to_magnet_centre_m);
+  geometry->magnet_to_sensor_gap_m = h.value("magnet_to_sensor_gap_m", geometry->magnet_to_sensor_gap_m);
+}
+
+StampedPose Stamped(int64_t stamp_ns, const Eigen::Isometry3d& T) { return {static_cast<double>(stamp_ns) * 1e-9, T}; }
+
+nlohmann::json ThesisErrorsJson(const ThesisErrors& e) {
+  return {{"rmse_m", e.rmse_m}, {"centralized_rmse_m", e.centralized_rmse_m}, {"count", e.count}};
+}
+
+nlohmann::json StatsJson(const ErrorStatistics& s) {
+  return {{"rmse_m", s.rmse_m}, {"mean_m", s.mean_m}, {"median_m", s.median_m}, {"std_m", s.std_m},
+          {"min_m", s.min_m},   {"max_m", s.max_m},   {"count", s.count}};
+}
+
+void MakeDirectory(const std::string& dir) {
+  if (::mkdir(dir.c_str(), 0755) != 0 && errno != EEXIST) {
+    throw std::runtime_error("cannot create output folder '" + dir + "': " + std::strerror(errno));
+  }
+  struct stat st;
+  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
+    throw std::runtime_error("output path '" + dir + "' exists and is not a folder");
+  }
+}
+
+std::string SummaryMarkdown(const nlohmann::json& j, const std::vector<LoopErrors>& odom,
+                            const std::vector<LoopErrors>& est) {
+  std::ostringstream md;
+  md.setf(std::ios::fixed);
+  md.precision(3);
+  md << "# Replay: " << j["dataset"]["track"].get<std::string>() << ", configuration "
+     << j["configuration"].get<std::string>() << ", estimator " << j["estimator"].get<std::string>() << "\n\n";
+  md << "Dataset `" << j["dataset"]["path"].get<std::string>() << "` (seed " << j["dataset"]["seed"].get<uint64_t>()
+     << ", sha256 `" << j["dataset"]["sha256"].get<std::string>().substr(0, 16) << "...`), "
+     << j["frames"].get<int64_t>() << " frames, " << j["enabled_whiskers"].get<int>() << " whiskers enabled.\n\n";
+  md << "| loop | odometry RMSE [m] | estimate RMSE [m] | difference [%] | odometry centralized [m] | estimate "
+        "centralized [m] |\n|---|---|---|---|---|---|\n";
+  for (size_t k = 0; k < odom.size(); ++k) {
+    md << "| " << k + 1 << " | " << odom[k].up_to_loop_end.rmse_m << " | " << est[k].up_to_loop_end.rmse_m << " | ";
+    md.precision(1);
+    md << ImprovementOverOdometryPercent(odom[k].up_to_loop_end.rmse_m, est[k].up_to_loop_end.rmse_m) << " | ";
+    md.precision(3);
+    md << odom[k].up_to_loop_end.centralized_rmse_m << " | " << est[k].up_to_loop_end.centralized_rmse_m << " |\n";
+  }
+  md << "\nRMSE of thesis eq. 1 over the path from the start to the end of each loop; difference = (odometry - "
+        "estimate) / odometry.\n\n";
+  md << "Whisker tips from the inverse model against the true tips (enabled whiskers in contact): median "
+     << j["tip_error"]["median_m"].get<double>() * 1e3 << " mm, max " << j["tip_error"]["max_m"].get<double>() * 1e3
+     << " mm over " << j["tip_error"]["count"].get<size_t>() << " tips. Map: " << j["map_points"].get<size_t>()
+     << " points (`map.pcd`).\n";
+  return md.str();
+}
+
+}  // namespace
+
+std::string EncodePcd(const std::vector<Eigen::Vector3d>& points_m) {
+  std::ostringstream out;
+  out << "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
+      << "WIDTH " << points_m.size() << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << points_m.size()
+      << "\nDATA binary\n";
+  std::string data = out.str();
+  for (const Eigen::Vector3d& p : points_m) {
+    for (int i = 0; i < 3; ++i) {
+      const float value = static_cast<float>(p[i]);
+      char bytes[4];
+      std::memcpy(bytes, &value, 4);  // little-endian on every platform we build for
+      data.append(bytes, 4);
+    }
+  }
+  return data;
+}
+
+ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& options, const std::string& output_dir,
+                       const std::function<void(double)>& on_progress) {
+  const WhiskerMask mask = ParseWhiskerConfiguration(options.configuration);
+  std::unique_ptr<Estimator> estimator = MakeEstimator(options.estimator, options.map_voxel_size_m);
+  if (options.zeroing_frames < 1) throw std::invalid_argument("zeroing needs at least one frame");
+  const DatasetReader reader(dataset_path);
+  const DatasetHeader& header = reader.header();
+  MakeDirectory(output_dir);
+
+  HallUnitGeometry geometry;
+  HallSensorOptions hall;
+  SensorModelFromParameters(header.parameters_json, &geometry, &hall);
+  // One calibrated inverse per enabled unit, from the dataset's own rig sweep.
+  std::vector<std::unique_ptr<WhiskerInverse>> inverse(kNumWhiskers);
+  for (int w = 0; w < kNumWhiskers; ++w) {
+    if (!mask.test(static_cast<size_t>(w))) continue;
+    const WhiskerCalibration calibration =
+        FitWhiskerCalibration(SimulateCalibrationSweep(header.seed, w, geometry, hall, {}), geometry, hall);
+    inverse[static_cast<size_t>(w)] = std::make_unique<WhiskerInverse>(calibration, geometry, hall, options.inverse);
+  }
+
+  TrackOptions track_options;
+  track_options.name = header.track;
+  track_options.loops = header.loops;
+  track_options.seed = header.seed;
+  const Track track = MakeTrack(track_options);
+
+  Trajectory ground_truth, odometry, estimate;
+  std::vector<double> tip_errors_m;
+  std::vector<SimFrame> rest_frames;
+  auto process = [&](const SimFrame& frame) {
+    EstimatorFrame input;
+    input.stamp_ns = frame.stamp_ns;
+    input.T_odom_robot = frame.T_odom_robot;
+    input.gyro_radps = frame.gyro_radps;
+    input.accel_mps2 = frame.accel_mps2;
+    for (int w = 0; w < kNumWhiskers; ++w) {
+      const WhiskerInverse* unit = inverse[static_cast<size_t>(w)].get();
+      if (unit == nullptr) continue;
+      const WhiskerInverse::Deflection d = unit->Invert(frame.hall_lsb[static_cast<size_t>(w)]);
+      if (!d.contact) continue;
+      const Eigen::Vector3d tip = TipRobot(header.mounts[static_cast<size_t>(w)], d.mast_dir_whisker);
+      input.contacts.push_back({w, tip});
+      if (frame.in_contact[static_cast<size_t>(w)]) {
+        tip_errors_m.push_back((tip - frame.tip_robot_m[static_cast<size_t>(w)]).norm());
+      }
+    }
+    ground_truth.push_back(Stamped(frame.stamp_ns, frame.T_world_robot));
+    odometry.push_back(Stamped(frame.stamp_ns, frame.T_odom_robot));
+    estimate.push_back(Stamped(frame.stamp_ns, estimator->Process(input)));
+    if (on_progress && frame.stamp_ns % 1000000000 == 0) on_progress(frame.stamp_ns * 1e-9 / track.duration_s());
+  };
+  const uint64_t frames = reader.ForEachFrame([&](const SimFrame& frame) {
+    if (rest_frames.size() < static_cast<size_t>(options.zeroing_frames)) {
+      rest_frames.push_back(frame);
+      if (rest_frames.size() < static_cast<size_t>(options.zeroing_frames)) return;
+      for (int w = 0; w < kNumWhiskers; ++w) {
+        if (inverse[static_cast<size_t>(w)] == nullptr) continue;
+        std::vector<std::array<int16_t, 3>> readings;
+        for (const SimFrame& f : rest_frames) readings.push_back(f.hall_lsb[static_cast<size_t>(w)]);
+        inverse[static_cast<size_t>(w)]->ZeroAtRest(readings);
+      }
+      for (const SimFrame& f : rest_frames) process(f);
+      return;
+    }
+    process(frame);
+  });
+  if (frames < static_cast<uint64_t>(options.zeroing_frames)) {
+    throw std::runtime_error("dataset '" + dataset_path + "' has " + std::to_string(frames) +
+                             " frames; a replay needs at least " + std::to_string(options.zeroing_frames));
+  }
+
+  // Loop ends: the start of the next loop; the last loop ends with the data
+  // (which may stop early, simulate --duration).
+  const double last_stamp_s = ground_truth.back().stamp_s;
+  std::vector<double> loop_ends_s;
+  for (size_t k = 1; k < track.loop_start_s().size(); ++k) {
+    if (track.loop_start_s()[k] < last_stamp_s) loop_ends_s.push_back(track.loop_start_s()[k]);
+  }
+  loop_ends_s.push_back(last_stamp_s);
+
+  ReplayResult result;
+  result.odometry_per_loop = ComputeThesisErrorsPerLoop(ground_truth, odometry, loop_ends_s);
+  result.estimate_per_loop = ComputeThesisErrorsPerLoop(ground_truth, estimate, loop_ends_s);
+  result.tip_error = ComputeErrorStatistics(tip_errors_m.empty() ? std::vector<double>{0.0} : tip_errors_m);
+  if (tip_errors_m.empty()) result.tip_error.count = 0;
+  const std::vector<Eigen::Vector3d> map = estimator->Map();
+  result.map_points = map.size();
+
+  ApeOptions se2;
+  se2.alignment = Alignment::kSe2;
+  nlohmann::json& j = result.json;
+  j["whiskerbench_version"] = WHISKERBENCH_VERSION;
+  j["dataset"] = {{"path", dataset_path},        {"sha256", Sha256OfFile(dataset_path)},
+                  {"seed", header.seed},         {"track", header.track},
+                  {"loops", header.loops},       {"library", header.library},
+                  {"sensor_rate_hz", header.sensor_rate_hz}};
+  j["configuration"] = options.configuration;
+  j["enabled_whiskers"] = static_cast<int>(mask.count());
+  j["estimator"] = estimator->name();
+  j["parameters"] = {{"map_voxel_size_m", options.map_voxel_size_m},
+                     {"zeroing_frames", options.zeroing_frames},
+                     {"contact_threshold_sigmas", options.inverse.contact_threshold_sigmas}};
+  j["frames"] = static_cast<int64_t>(frames);
+  for (size_t k = 0; k < loop_ends_s.size(); ++k) {
+    const LoopErrors& o = result.odometry_per_loop[k];
+    const LoopErrors& e = result.estimate_per_loop[k];
+    j["per_loop"].push_back({{"loop", k + 1},
+                             {"end_s", o.end_stamp_s},
+                             {"odometry", ThesisErrorsJson(o.up_to_loop_end)},
+                             {"estimate", ThesisErrorsJson(e.up_to_loop_end)},
+                             {"odometry_loop_only", ThesisErrorsJson(o.loop_only)},
+                             {"estimate_loop_only", ThesisErrorsJson(e.loop_only)},
+                             {"difference_pct", ImprovementOverOdometryPercent(o.up_to_loop_end.rmse_m,
+                                                                               e.up_to_loop_end.rmse_m)}});
+  }
+  j["odom_rmse_m"] = result.odometry_per_loop.back().up_to_loop_end.rmse_m;
+  j["est_rmse_m"] = result.estimate_per_loop.back().up_to_loop_end.rmse_m;
+  j["difference_pct"] = j["per_loop"].back()["difference_pct"];
+  j["ape"] = {{"odometry", StatsJson(ComputeApe(ground_truth, odometry).stats)},
+              {"estimate", StatsJson(ComputeApe(ground_truth, estimate).stats)},
+              {"estimate_se2_aligned", StatsJson(ComputeApe(ground_truth, estimate, se2).stats)}};
+  j["rpe"] = {{"odometry", StatsJson(ComputeRpe(ground_truth, odometry).stats)},
+              {"estimate", StatsJson(ComputeRpe(ground_truth, estimate).stats)}};
+  j["tip_error"] = StatsJson(result.tip_error);
+  j["map_points"] = result.map_points;
+
+  WriteTum(output_dir + "/groundtruth.tum", ground_truth, "ground truth, world frame");
+  WriteTum(output_dir + "/odom.tum", odometry, "odometry, odom frame (= world at the start)");
+  WriteTum(output_dir + "/estimate.tum", estimate, "estimate of '" + estimator->name() + "', world frame");
+  WriteFileAtomically(output_dir + "/map.pcd", EncodePcd(map));
+  WriteFileAtomically(output_dir + "/result.json", j.dump(2) + "\n");
+  WriteFileAtomically(output_dir + "/summary.md",
+                      SummaryMarkdown(j, result.odometry_per_loop, result.estimate_per_loop));
+  if (on_progress) on_progress(1.0);
+  return result;
+}
+
+}  // namespace wb

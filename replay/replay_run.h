@@ -1,0 +1,52 @@
+#pragma once
+
+// One replay: a recorded dataset, one whisker configuration, one estimator.
+// Raw Hall readings go through each enabled unit's calibrated inverse model
+// (calibrated on the dataset's seeded rig sweep, zeroed on the first frames
+// while the robot stands still) to tip points; the estimator sees odometry,
+// IMU and those tips; the result is scored against ground truth with the
+// metrics module (thesis eq. 1 per loop, centralized, evo APE/RPE).
+//
+// Outputs in the run folder: groundtruth.tum, odom.tum, estimate.tum (TUM,
+// evo-readable), map.pcd (binary PCD, x y z float32), result.json (every
+// metric, provenance), summary.md. Each is written to a temporary name and
+// renamed when complete.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "replay/metrics.h"
+#include "whisker_model/whisker_inverse.h"
+
+namespace wb {
+
+struct ReplayOptions {
+  std::string configuration = "S2";  // N1..N8, S1..S8 or custom:<list>
+  std::string estimator = "odometry";
+  double map_voxel_size_m = 0.01;
+  // Rest readings averaged for zeroing (RM3 BiasNoiseSamples: 10, whisker.md 1.1);
+  // every dataset starts with the robot standing still for 2 s.
+  int zeroing_frames = 10;
+  WhiskerInverseOptions inverse;
+};
+
+struct ReplayResult {
+  nlohmann::json json;  // the content of result.json
+  std::vector<LoopErrors> odometry_per_loop;
+  std::vector<LoopErrors> estimate_per_loop;
+  ErrorStatistics tip_error;  // inverse-model tips against the true tips, enabled whiskers in contact
+  size_t map_points = 0;
+};
+
+// Throws std::runtime_error / std::invalid_argument with a clear message for a
+// bad dataset, configuration, estimator or output folder.
+ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& options, const std::string& output_dir,
+                       const std::function<void(double)>& on_progress = {});
+
+// Binary PCD v0.7, FIELDS x y z (float32), unorganised (formats.md section 6).
+std::string EncodePcd(const std::vector<Eigen::Vector3d>& points_m);
+
+}  // namespace wb

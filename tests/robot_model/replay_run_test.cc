@@ -1,0 +1,101 @@
+// Replay end to end on a real simulated dataset: the harness's scores must
+// agree with what the simulator measured itself, the inverse model must put
+// the tips where the simulator had them, and the outputs must be readable.
+
+#include "replay/replay_run.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include "replay/dataset_writer.h"
+#include "replay/trajectory.h"
+#include "robot_model/simulation.h"
+
+namespace wb {
+namespace {
+
+struct SimulatedDataset {
+  std::string path;
+  SimulationStats stats;
+};
+
+// The first 40 s of the line track: past two boxes, the wall and a reversal.
+const SimulatedDataset& LineDataset() {
+  static const SimulatedDataset dataset = [] {
+    SimulatedDataset d;
+    d.path = ::testing::TempDir() + "/replay_line.mcap";
+    SimulationOptions options;
+    options.track.name = "line";
+    options.max_duration_s = 40.0;
+    DatasetInfo info;
+    info.seed = options.seed;
+    info.track = options.track.name;
+    info.loops = options.track.loops;
+    info.mounts = MakeRm3WhiskerLayout(options.robot.layout);
+    info.library = "whiskerbench test";
+    info.metadata["parameters"] = SimulationOptionsToJson(options).dump();
+    DatasetWriter writer(d.path, info);
+    d.stats = Simulate(options, [&](const SimFrame& frame) { writer.Write(frame); });
+    writer.Close();
+    return d;
+  }();
+  return dataset;
+}
+
+std::string ReadAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+TEST(Replay, OdometryScoresAgreeWithTheSimulatorsOwnMeasurement) {
+  const SimulatedDataset& d = LineDataset();
+  const std::string out = ::testing::TempDir() + "/replay_run_s2";
+  ReplayOptions options;
+  const ReplayResult result = RunReplay(d.path, options, out);
+  ASSERT_EQ(result.odometry_per_loop.size(), 1u);  // 40 s is inside the first loop
+  EXPECT_NEAR(result.odometry_per_loop.back().up_to_loop_end.rmse_m, d.stats.odom_rmse_at_loop_end_m.back(), 1e-9);
+  // The odometry estimator returns odometry: no improvement, by definition.
+  EXPECT_DOUBLE_EQ(result.json["difference_pct"].get<double>(), 0.0);
+  EXPECT_EQ(ReadTum(out + "/estimate.tum").size(), ReadTum(out + "/groundtruth.tum").size());
+}
+
+TEST(Replay, InverseModelPutsContactTipsWithinTwoMillimetresOfTheTruth) {
+  const ReplayResult result = RunReplay(LineDataset().path, ReplayOptions{}, ::testing::TempDir() + "/replay_tips");
+  ASSERT_GT(result.tip_error.count, 100u);
+  EXPECT_LT(result.tip_error.median_m, 0.002);
+}
+
+TEST(Replay, MapIsABinaryPcdThatHoldsEveryPoint) {
+  const std::string out = ::testing::TempDir() + "/replay_map";
+  const ReplayResult result = RunReplay(LineDataset().path, ReplayOptions{}, out);
+  ASSERT_GT(result.map_points, 10u);
+  const std::string pcd = ReadAll(out + "/map.pcd");
+  const std::string points_line = "POINTS " + std::to_string(result.map_points) + "\nDATA binary\n";
+  const size_t data_start = pcd.find(points_line);
+  ASSERT_NE(data_start, std::string::npos);
+  EXPECT_EQ(pcd.size(), data_start + points_line.size() + 12 * result.map_points);
+}
+
+TEST(Replay, FewerWhiskersSeeFewerContacts) {
+  const ReplayResult s2 = RunReplay(LineDataset().path, ReplayOptions{}, ::testing::TempDir() + "/replay_s2");
+  ReplayOptions n6;
+  n6.configuration = "N6";  // 8 whiskers
+  const ReplayResult few = RunReplay(LineDataset().path, n6, ::testing::TempDir() + "/replay_n6");
+  EXPECT_LT(few.tip_error.count, s2.tip_error.count);
+  EXPECT_EQ(few.json["enabled_whiskers"].get<int>(), 8);
+}
+
+TEST(Replay, UnknownConfigurationAndEstimatorAreRejected) {
+  ReplayOptions options;
+  options.configuration = "N9";
+  EXPECT_THROW(RunReplay(LineDataset().path, options, ::testing::TempDir() + "/replay_bad"), std::invalid_argument);
+  options.configuration = "S2";
+  options.estimator = "magic";
+  EXPECT_THROW(RunReplay(LineDataset().path, options, ::testing::TempDir() + "/replay_bad"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace wb

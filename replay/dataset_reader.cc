@@ -10,13 +10,16 @@
 #include <stdexcept>
 #include <vector>
 
+#include "replay/internal/dataset_format.h"
 #include "replay/ros_messages.h"
 
 namespace wb {
 namespace {
 
-// The layout version this reader understands (DatasetWriter's kDatasetFormatVersion).
-constexpr int kFormatVersion = 1;
+using dataset_format::kReservedMetadataKeys;
+using dataset_format::WhiskerFrameId;
+
+constexpr int kFormatVersion = dataset_format::kVersion;  // the layout this reader understands
 constexpr int kHallMin = -2048;  // TLV493D 12-bit readout, two's complement
 constexpr int kHallMax = 2047;
 // | |q| - 1 | accepted: DatasetWriter stores normalised quaternions, so this
@@ -53,16 +56,6 @@ constexpr std::array<TopicSpec, kNumTopics> kTopics = {{
     {"/whiskers/truth", ros::WhiskerTruth::kTypeName},
     {"/tf_static", ros::TFMessage::kTypeName},
 }};
-
-constexpr std::array<const char*, 8> kReservedMetadataKeys = {
-    "format_version", "seed",    "track",       "loops",
-    "sensor_rate_hz", "library", "hall_lsb_mT", "whisker_layout"};
-
-std::string WhiskerFrameId(int whisker) {
-  char name[16];
-  std::snprintf(name, sizeof name, "whisker_%02d", whisker);
-  return name;
-}
 
 std::string Quoted(const std::string& s) { return "'" + s + "'"; }
 

@@ -8,14 +8,15 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "replay/internal/dataset_format.h"
 #include "replay/ros_messages.h"
 
 namespace wb {
 namespace {
 
-// Version of the topic/metadata layout in docs/dataset.md; bump on changes a
-// replay must know about.
-constexpr const char* kDatasetFormatVersion = "1";
+using dataset_format::kReservedMetadataKeys;
+using dataset_format::WhiskerFrameId;
+
 
 // QoS as rosbag2 stores it (formats.md 9): "" = default; /tf_static is
 // latched (durability 1 = transient_local) so late subscribers get it.
@@ -35,17 +36,6 @@ constexpr double kAccelVariance = 0.09;    // (m/s^2)^2
 // Variance for the dimensions planar odometry does not observe (z, roll,
 // pitch): large, as ROS planar odometry drivers do, so filters ignore them.
 constexpr double kNotObservedVariance = 1e6;
-
-// Metadata keys the writer sets itself; DatasetInfo::metadata may not reuse them.
-constexpr std::array<const char*, 8> kReservedMetadataKeys = {
-    "format_version", "seed",    "track",       "loops",
-    "sensor_rate_hz", "library", "hall_lsb_mT", "whisker_layout"};
-
-std::string WhiskerFrameId(int whisker) {
-  char name[16];
-  std::snprintf(name, sizeof name, "whisker_%02d", whisker);
-  return name;
-}
 
 // Shortest round-trip decimal text of a number, the same on every run.
 std::string NumberText(double value) { return nlohmann::json(value).dump(); }
@@ -170,7 +160,7 @@ uint16_t DatasetWriter::AddTopic(const std::string& topic, std::string_view type
 
 void DatasetWriter::WriteMetadata() {
   std::map<std::string, std::string> entries = info_.metadata;
-  entries["format_version"] = kDatasetFormatVersion;
+  entries["format_version"] = std::to_string(dataset_format::kVersion);
   entries["seed"] = std::to_string(info_.seed);
   entries["track"] = info_.track;
   entries["loops"] = std::to_string(info_.loops);

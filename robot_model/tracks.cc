@@ -158,7 +158,6 @@ Track MakeTrack(const TrackOptions& options) {
   Track track;
   track.name_ = options.name;
   track.loops_ = options.loops;
-  track.settle_s_ = options.settle_s;
   track.start_ = options.name == "line" ? Pose2{0.0, 1.02, 0.0} : Pose2{};
 
   // All pieces with the loop (or random element) they belong to.
@@ -240,7 +239,7 @@ TrackSample Track::At(double t_s) const {
   k = k == 0 ? 0 : k - 1;
   const TrackPiece& piece = seg.pieces[k];
   sample.pose = Advance(seg.piece_pose[k], piece, progress - seg.piece_start[k]);
-  double vx_per, wz_per;
+  double vx_per = 0.0, wz_per = 0.0;
   RatesPerProgress(piece, &vx_per, &wz_per);
   sample.vx_mps = vx_per * rate;
   sample.wz_radps = wz_per * rate;

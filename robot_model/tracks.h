@@ -96,7 +96,6 @@ class Track {
   double length_m_ = 0.0;
   std::vector<Segment> segments_;
   std::vector<double> loop_start_s_;
-  double settle_s_ = 0.0;
 };
 
 // Throws std::invalid_argument for an unknown name or loops < 1.

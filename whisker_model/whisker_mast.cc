@@ -27,7 +27,7 @@ WhiskerMast::WhiskerMast(World& world, btRigidBody* robot_body, const btTransfor
   // 4000x stiffer than the bending rows; a tenth of the bending inertia keeps
   // the solver well conditioned and does not move: twist is locked.
   const btVector3 inertia(I_centre, I_centre, 0.1 * I_centre);
-  pivot_inertia_ = I_centre + m * (L / 2.0) * (L / 2.0);
+  const double pivot_inertia = I_centre + m * (L / 2.0) * (L / 2.0);
 
   T_mast_whisker_ = btTransform(btQuaternion::getIdentity(), btVector3(0, 0, -L / 2.0));
   const btTransform T_world_body = robot_body->getWorldTransform();
@@ -43,7 +43,7 @@ WhiskerMast::WhiskerMast(World& world, btRigidBody* robot_body, const btTransfor
   const double dt = world.options().dt_s;
   // Bullet clamps K to I/(16 dt^2) and the damping to I/dt without telling
   // (physics.md section 7.2): refuse parameters it would silently change.
-  const double k_max = pivot_inertia_ / (16.0 * dt * dt);
+  const double k_max = pivot_inertia / (16.0 * dt * dt);
   if (options.stiffness_Nm_per_rad > k_max) {
     throw std::invalid_argument("whisker spring " + std::to_string(options.stiffness_Nm_per_rad) +
                                 " N m/rad exceeds Bullet's stable limit " + std::to_string(k_max) +
@@ -51,10 +51,10 @@ WhiskerMast::WhiskerMast(World& world, btRigidBody* robot_body, const btTransfor
                                 " s; raise the mast inertia or lower the time step");
   }
   stiffness_ = options.stiffness_Nm_per_rad;
-  damping_ = 2.0 * options.damping_ratio * std::sqrt(stiffness_ * pivot_inertia_);
-  if (damping_ > pivot_inertia_ / dt) {
-    throw std::invalid_argument("whisker damping " + std::to_string(damping_) + " N m s/rad exceeds Bullet's limit " +
-                                std::to_string(pivot_inertia_ / dt));
+  const double damping = 2.0 * options.damping_ratio * std::sqrt(stiffness_ * pivot_inertia);
+  if (damping > pivot_inertia / dt) {
+    throw std::invalid_argument("whisker damping " + std::to_string(damping) + " N m s/rad exceeds Bullet's limit " +
+                                std::to_string(pivot_inertia / dt));
   }
 
   auto hinge = std::make_unique<btGeneric6DofSpring2Constraint>(*robot_body, *mast_, T_body_whisker,
@@ -67,7 +67,7 @@ WhiskerMast::WhiskerMast(World& world, btRigidBody* robot_body, const btTransfor
   for (int axis = 3; axis <= 4; ++axis) {
     hinge->enableSpring(axis, true);
     hinge->setStiffness(axis, static_cast<btScalar>(stiffness_), false);
-    hinge->setDamping(axis, static_cast<btScalar>(damping_), false);
+    hinge->setDamping(axis, static_cast<btScalar>(damping), false);
     hinge->setEquilibriumPoint(axis, 0);
   }
   hinge_ = hinge.get();

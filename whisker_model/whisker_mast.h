@@ -83,10 +83,8 @@ class WhiskerMast {
   // Deflection angles (a, b) with mast direction u = Rx(a) Ry(b) z: about the
   // whisker x axis, then y.
   Eigen::Vector2d DeflectionRad() const;
-  // The effective (clamp-checked) spring and damping the hinge uses.
+  // The (clamp-checked) spring the hinge uses.
   double stiffness_Nm_per_rad() const { return stiffness_; }
-  double damping_Nms_per_rad() const { return damping_; }
-  double pivot_inertia_kgm2() const { return pivot_inertia_; }
 
  private:
   // Static equilibrium under gravity in the current chassis attitude, as hinge angles.
@@ -103,8 +101,6 @@ class WhiskerMast {
   btTransform T_body_whisker_;
   btTransform T_mast_whisker_;
   double stiffness_ = 0.0;
-  double damping_ = 0.0;
-  double pivot_inertia_ = 0.0;
 };
 
 // Contact flags of all masts from the world's contact manifolds, in one pass.

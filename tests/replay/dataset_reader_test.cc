@@ -17,6 +17,7 @@
 #include "replay/mcap_writer.h"
 #include "replay/ros_messages.h"
 #include "tests/replay/synthetic_dataset.h"
+#include "tests/replay/per_test_directory.h"
 
 namespace wb {
 namespace {
@@ -130,16 +131,8 @@ struct Recording {
   }
 };
 
-class DatasetReaderTest : public ::testing::Test {
+class DatasetReaderTest : public PerTestDirectoryTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) /
-           ("dataset_reader_test_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
 
   // Writes 'frames' with DatasetWriter and returns the path.
   fs::path WriteDataset(const std::vector<SimFrame>& frames,
@@ -177,7 +170,6 @@ class DatasetReaderTest : public ::testing::Test {
     return "";
   }
 
-  fs::path dir_;
 };
 
 #define EXPECT_CONTAINS(text, part) \

@@ -12,6 +12,7 @@
 #include "replay/mcap_reader.h"
 #include "replay/ros_messages.h"
 #include "tests/replay/synthetic_dataset.h"
+#include "tests/replay/per_test_directory.h"
 
 namespace wb {
 namespace {
@@ -25,16 +26,8 @@ std::string ReadFileBytes(const fs::path& path) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
-class DatasetWriterTest : public ::testing::Test {
+class DatasetWriterTest : public PerTestDirectoryTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) /
-           ("dataset_writer_test_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
 
   // Writes 'frames' synthetic frames to 'path' and closes.
   static void WriteDataset(const fs::path& path, int frames) {
@@ -48,7 +41,6 @@ class DatasetWriterTest : public ::testing::Test {
         std::distance(fs::directory_iterator(dir_), fs::directory_iterator()));
   }
 
-  fs::path dir_;
 };
 
 TEST_F(DatasetWriterTest, FileAppearsOnlyAfterClose) {

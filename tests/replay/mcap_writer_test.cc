@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "replay/mcap_reader.h"
+#include "tests/replay/per_test_directory.h"
 
 namespace wb {
 namespace {
@@ -48,17 +49,12 @@ std::string WriteSmallFile() {
   return out.str();
 }
 
-class McapFileTest : public ::testing::Test {
+class McapFileTest : public PerTestDirectoryTest {
  protected:
   void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) /
-           ("mcap_writer_test_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    PerTestDirectoryTest::SetUp();
     bytes_ = WriteSmallFile();
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   // Writes 'bytes' to a file and returns the McapReader error for it.
   std::string ErrorFor(const std::string& bytes) {
@@ -74,7 +70,6 @@ class McapFileTest : public ::testing::Test {
     return "";
   }
 
-  fs::path dir_;
   std::string bytes_;
 };
 

@@ -12,6 +12,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "tests/replay/per_test_directory.h"
+
 namespace wb {
 namespace {
 
@@ -31,16 +33,8 @@ StampedPose MakePose(double stamp_s, const Eigen::Vector3d& position_m, double a
   return pose;
 }
 
-class TrajectoryTest : public ::testing::Test {
+class TrajectoryTest : public PerTestDirectoryTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) /
-           ("trajectory_test_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
 
   // Writes 'text' verbatim to a file in the test directory.
   fs::path WriteText(const std::string& text) const {
@@ -63,7 +57,6 @@ class TrajectoryTest : public ::testing::Test {
     return (dir_ / "input.tum").string() + ":" + std::to_string(line) + ": ";
   }
 
-  fs::path dir_;
 };
 
 constexpr const char* kGoodLine = "1.000000000 0.5 -1.25 0.1 0 0 0 1\n";

@@ -2,16 +2,11 @@
 
 #include <chrono>
 #include <cstdio>
-#include <fstream>
-#include <iomanip>
-#include <iostream>
 #include <memory>
-#include <sstream>
 
 #include "apps/commands.h"
-#include "replay/dataset_writer.h"
+#include "apps/simulation_dataset.h"
 #include "replay/file_util.h"
-#include "robot_model/simulation.h"
 #include "whiskerbench/version.h"
 
 namespace wb {
@@ -35,16 +30,8 @@ void RunSimulate(SimulateArgs& args) {
   options.hall.fast_8bit_readout = args.readout == "8bit";
   ValidateSimulationOptions(options);  // bad track, loops or rates fail before any work
 
-  DatasetInfo info;
-  info.seed = options.seed;
-  info.track = options.track.name;
-  info.loops = options.track.loops;
-  info.sensor_rate_hz = options.sensor_rate_hz;
-  info.mounts = MakeRm3WhiskerLayout(options.robot.layout);
-  info.hall_lsb_mT = static_cast<float>(options.hall.lsb_mT);
-  info.library = std::string("whiskerbench ") + WHISKERBENCH_VERSION;
-  info.metadata["parameters"] = SimulationOptionsToJson(options).dump();
-  DatasetWriter writer(args.output, info);  // an unwritable path fails here, before simulating
+  // An unwritable path fails here, before simulating.
+  DatasetWriter writer(args.output, MakeDatasetInfo(options, std::string("whiskerbench ") + WHISKERBENCH_VERSION));
 
   std::signal(SIGINT, OnInterrupt);
   std::signal(SIGTERM, OnInterrupt);

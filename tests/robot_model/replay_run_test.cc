@@ -10,7 +10,7 @@
 #include <iterator>
 #include <sstream>
 
-#include "replay/dataset_writer.h"
+#include "apps/simulation_dataset.h"
 #include "replay/trajectory.h"
 #include "robot_model/simulation.h"
 
@@ -30,14 +30,7 @@ const SimulatedDataset& LineDataset() {
     SimulationOptions options;
     options.track.name = "line";
     options.max_duration_s = 40.0;
-    DatasetInfo info;
-    info.seed = options.seed;
-    info.track = options.track.name;
-    info.loops = options.track.loops;
-    info.mounts = MakeRm3WhiskerLayout(options.robot.layout);
-    info.library = "whiskerbench test";
-    info.metadata["parameters"] = SimulationOptionsToJson(options).dump();
-    DatasetWriter writer(d.path, info);
+    DatasetWriter writer(d.path, MakeDatasetInfo(options, "whiskerbench test"));
     d.stats = Simulate(options, [&](const SimFrame& frame) { writer.Write(frame); });
     writer.Close();
     return d;

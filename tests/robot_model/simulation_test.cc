@@ -11,7 +11,7 @@
 #include <ostream>
 #include <string>
 
-#include "replay/dataset_writer.h"
+#include "apps/simulation_dataset.h"
 
 namespace wb {
 namespace {
@@ -75,14 +75,7 @@ std::string SimulateToDataset(uint64_t seed, const std::string& path) {
   options.track.name = "line";
   options.seed = seed;
   options.max_duration_s = 12.0;
-  DatasetInfo info;
-  info.seed = seed;
-  info.track = options.track.name;
-  info.loops = options.track.loops;
-  info.mounts = MakeRm3WhiskerLayout(options.robot.layout);
-  info.library = "whiskerbench test";
-  info.metadata["parameters"] = SimulationOptionsToJson(options).dump();
-  DatasetWriter writer(path, info);
+  DatasetWriter writer(path, MakeDatasetInfo(options, "whiskerbench test"));
   int contacts = 0;
   Simulate(options, [&](const SimFrame& frame) {
     writer.Write(frame);

@@ -29,10 +29,13 @@ configure_file(${CMAKE_CURRENT_SOURCE_DIR}/cmake/version.h.in
 
 # The folders are the architecture: each one library, each depending only on folders below it.
 #   physics <- whisker_model <- robot_model <- replay
-# slam/ and golden/ join with their first code (their README.md says what goes there).
+#                                      slam <- replay
+# slam/ sees frames (odometry, IMU, whisker tips), never the simulator.
+# golden/ joins with its first code (its README.md says what goes there).
 add_subdirectory(physics)
 add_subdirectory(whisker_model)
 add_subdirectory(robot_model)
+add_subdirectory(slam)
 add_subdirectory(replay)
 add_subdirectory(apps)
 

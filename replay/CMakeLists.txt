@@ -3,7 +3,6 @@ add_library(wb_replay
   cdr.cc
   dataset_reader.cc
   dataset_writer.cc
-  estimator.cc
   file_util.cc
   mcap_reader.cc
   mcap_writer.cc
@@ -16,5 +15,5 @@ add_library(wb_replay
 # whisker_layout.h, whisker_inverse.h, whisker_configurations.h, tracks.h) and
 # never includes Bullet; linking their libraries brings Bullet's along.
 target_include_directories(wb_replay PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(wb_replay PUBLIC wb_robot_model Eigen3::Eigen ZLIB::ZLIB nlohmann_json::nlohmann_json
+target_link_libraries(wb_replay PUBLIC wb_robot_model wb_slam Eigen3::Eigen ZLIB::ZLIB nlohmann_json::nlohmann_json
                       OpenSSL::Crypto)

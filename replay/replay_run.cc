@@ -5,16 +5,17 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
 
 #include "replay/dataset_reader.h"
-#include "replay/estimator.h"
 #include "replay/file_util.h"
 #include "replay/trajectory.h"
 #include "robot_model/tracks.h"
 #include "robot_model/whisker_configurations.h"
+#include "slam/estimator.h"
 #include "whiskerbench/version.h"
 
 namespace wb {
@@ -49,6 +50,40 @@ nlohmann::json ThesisErrorsJson(const ThesisErrors& e) {
 nlohmann::json StatsJson(const ErrorStatistics& s) {
   return {{"rmse_m", s.rmse_m}, {"mean_m", s.mean_m}, {"median_m", s.median_m}, {"std_m", s.std_m},
           {"min_m", s.min_m},   {"max_m", s.max_m},   {"count", s.count}};
+}
+
+// An accepted loop closure is false when its relative pose disagrees with the
+// ground truth's by more than this (SLAM issue: 0.2 m or 5 deg).
+constexpr double kFalseLoopTranslation_m = 0.2;
+constexpr double kFalseLoopRotation_deg = 5.0;
+
+struct LoopClosureCounts {
+  int accepted = 0;
+  int rejected = 0;
+  int false_accepted = 0;
+};
+
+LoopClosureCounts ScoreLoopClosures(const std::vector<LoopClosure>& accepted, int rejected,
+                                    const std::vector<int64_t>& stamps_ns, const Trajectory& ground_truth) {
+  std::map<int64_t, const Eigen::Isometry3d*> truth_at;
+  for (size_t i = 0; i < stamps_ns.size(); ++i) truth_at[stamps_ns[i]] = &ground_truth[i].T_world_robot;
+  LoopClosureCounts counts;
+  counts.accepted = static_cast<int>(accepted.size());
+  counts.rejected = rejected;
+  for (const LoopClosure& c : accepted) {
+    const auto from = truth_at.find(c.from_stamp_ns);
+    const auto to = truth_at.find(c.to_stamp_ns);
+    if (from == truth_at.end() || to == truth_at.end()) {
+      throw std::logic_error("loop closure between stamps " + std::to_string(c.from_stamp_ns) + " and " +
+                             std::to_string(c.to_stamp_ns) + " ns names a frame the estimator never saw");
+    }
+    const Eigen::Isometry3d error = (from->second->inverse() * *to->second).inverse() * c.T_from_to;
+    const double rotation_deg = Eigen::AngleAxisd(error.rotation()).angle() * 180.0 / M_PI;
+    if (error.translation().norm() > kFalseLoopTranslation_m || rotation_deg > kFalseLoopRotation_deg) {
+      ++counts.false_accepted;
+    }
+  }
+  return counts;
 }
 
 void MakeDirectory(const std::string& dir) {
@@ -136,6 +171,7 @@ ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& opt
   const Track track = MakeTrack(track_options);
 
   Trajectory ground_truth, odometry, estimate;
+  std::vector<int64_t> stamps_ns;
   std::vector<double> tip_errors_m;
   std::vector<SimFrame> rest_frames;
   auto process = [&](const SimFrame& frame) {
@@ -155,6 +191,7 @@ ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& opt
         tip_errors_m.push_back((tip - frame.tip_robot_m[static_cast<size_t>(w)]).norm());
       }
     }
+    stamps_ns.push_back(frame.stamp_ns);
     ground_truth.push_back(Stamped(frame.stamp_ns, frame.T_world_robot));
     odometry.push_back(Stamped(frame.stamp_ns, frame.T_odom_robot));
     estimate.push_back(Stamped(frame.stamp_ns, estimator->Process(input)));
@@ -179,6 +216,18 @@ ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& opt
     throw std::runtime_error("dataset '" + dataset_path + "' has " + std::to_string(frames) +
                              " frames; a replay needs at least " + std::to_string(options.zeroing_frames));
   }
+
+  // A pose graph revises the past: score the final trajectory it ends with.
+  const std::vector<Eigen::Isometry3d> optimised = estimator->OptimisedTrajectory();
+  if (!optimised.empty()) {
+    if (optimised.size() != estimate.size()) {
+      throw std::logic_error("estimator '" + estimator->name() + "' returned " + std::to_string(optimised.size()) +
+                             " optimised poses for " + std::to_string(estimate.size()) + " frames");
+    }
+    for (size_t i = 0; i < estimate.size(); ++i) estimate[i].T_world_robot = optimised[i];
+  }
+  const LoopClosureCounts closures =
+      ScoreLoopClosures(estimator->AcceptedLoopClosures(), estimator->RejectedLoopClosures(), stamps_ns, ground_truth);
 
   // Loop ends: the start of the next loop; the last loop ends with the data
   // (which may stop early, simulate --duration).
@@ -232,6 +281,11 @@ ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& opt
               {"estimate_se2_aligned", StatsJson(ComputeApe(ground_truth, estimate, se2).stats)}};
   j["rpe"] = {{"odometry", StatsJson(ComputeRpe(ground_truth, odometry).stats)},
               {"estimate", StatsJson(ComputeRpe(ground_truth, estimate).stats)}};
+  j["loop_closures"] = {{"accepted", closures.accepted},
+                        {"rejected", closures.rejected},
+                        {"false", closures.false_accepted},
+                        {"false_if_beyond", {{"translation_m", kFalseLoopTranslation_m},
+                                             {"rotation_deg", kFalseLoopRotation_deg}}}};
   j["tip_error"] = StatsJson(result.tip_error);
   j["map_points"] = result.map_points;
 

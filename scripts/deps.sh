@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages whiskerbench needs, only those that are missing.
+# Without recommends: libpcl-dev would otherwise bring a desktop's worth of VTK/Qt.
 set -euo pipefail
 packages=(build-essential cmake pkg-config libbullet-dev libeigen3-dev libcli11-dev nlohmann-json3-dev
-          libssl-dev zlib1g-dev libgtest-dev libbenchmark-dev)
+          libssl-dev zlib1g-dev libgtest-dev libbenchmark-dev
+          libpcl-dev libceres-dev)
 # --tests: also what the test suite's independent checks use (npm MCAP/CDR
 # readers on Node.js, numpy for the metrics cross-check).
 if [[ "${1:-}" == "--tests" ]]; then
@@ -18,5 +20,5 @@ if ((${#missing[@]})); then
   sudo=""
   [[ $(id -u) -ne 0 ]] && sudo="sudo"
   $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}"
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi

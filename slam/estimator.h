@@ -1,8 +1,8 @@
 #pragma once
 
 // The one small interface between the replay harness and a pose estimator
-// (odometry-only now; the thesis pipeline and our SLAM core later): an
-// estimator sees what the robot sees, frame by frame, never the simulator.
+// (odometry only, the thesis pipeline, our SLAM core): an estimator sees what
+// the robot sees, frame by frame, never the simulator or the ground truth.
 
 #include <Eigen/Geometry>
 #include <cstdint>
@@ -16,6 +16,14 @@ namespace wb {
 struct TipObservation {
   int whisker = 0;
   Eigen::Vector3d tip_robot_m = Eigen::Vector3d::Zero();
+};
+
+// A loop closure as an estimator accepted it: the pose of the frame stamped
+// `to_stamp_ns` in the frame of the one stamped `from_stamp_ns`.
+struct LoopClosure {
+  int64_t from_stamp_ns = 0;
+  int64_t to_stamp_ns = 0;
+  Eigen::Isometry3d T_from_to = Eigen::Isometry3d::Identity();
 };
 
 struct EstimatorFrame {
@@ -36,13 +44,21 @@ class Estimator {
   virtual Eigen::Isometry3d Process(const EstimatorFrame& frame) = 0;
   // The map so far: contact points in the world frame.
   virtual std::vector<Eigen::Vector3d> Map() const = 0;
+  // The optimised pose of every frame processed so far, in processing order
+  // (a pose graph corrects past poses; the default is what Process returned,
+  // which is right for an estimator that never revises the past).
+  virtual std::vector<Eigen::Isometry3d> OptimisedTrajectory() const { return {}; }
+  // Loop closures accepted into the estimate, and how many candidates were
+  // rejected; the replay scores the accepted ones against ground truth.
+  virtual std::vector<LoopClosure> AcceptedLoopClosures() const { return {}; }
+  virtual int RejectedLoopClosures() const { return 0; }
 };
 
 // Odometry as the estimate, contacts placed with it into a voxel map: the
 // baseline every SLAM must beat.
 std::unique_ptr<Estimator> MakeOdometryEstimator(double voxel_size_m);
 
-// "odometry"; throws std::invalid_argument for names not built yet.
+// "odometry"; throws std::invalid_argument for names not built yet or unknown.
 std::unique_ptr<Estimator> MakeEstimator(const std::string& name, double voxel_size_m);
 
 }  // namespace wb

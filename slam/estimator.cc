@@ -1,4 +1,4 @@
-#include "replay/estimator.h"
+#include "slam/estimator.h"
 
 #include <cmath>
 #include <map>

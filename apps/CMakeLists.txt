@@ -1,2 +1,2 @@
-add_executable(whiskerbench whiskerbench.cc replay_command.cc simulate_command.cc)
+add_executable(whiskerbench whiskerbench.cc json_argument.cc replay_command.cc simulate_command.cc)
 target_link_libraries(whiskerbench PRIVATE wb_robot_model wb_replay CLI11::CLI11)

@@ -2,6 +2,7 @@
 #include <memory>
 
 #include "apps/commands.h"
+#include "apps/json_argument.h"
 #include "replay/replay_run.h"
 
 namespace wb {
@@ -10,12 +11,16 @@ namespace {
 
 struct ReplayArgs {
   std::string dataset;
+  std::string estimator_parameters;
   std::string output_dir;
   ReplayOptions options;
   bool quiet = false;
 };
 
-void RunReplayCommand(const ReplayArgs& args) {
+void RunReplayCommand(ReplayArgs& args) {
+  if (!args.estimator_parameters.empty()) {
+    args.options.estimator_parameters = ReadJsonObjectArgument(args.estimator_parameters, "--slam-params");
+  }
   const ReplayResult result = RunReplay(args.dataset, args.options, args.output_dir, [&](double fraction) {
     if (args.quiet) return;
     std::fprintf(stderr, "\rreplaying %s: %5.1f %%", args.options.configuration.c_str(), 100.0 * fraction);
@@ -51,8 +56,10 @@ void AddReplayCommand(CLI::App& app) {
       ->required();
   cmd->add_option("--config", args->options.configuration, "Whisker configuration: N1..N8, S1..S8, custom:<list>")
       ->capture_default_str();
-  cmd->add_option("--slam", args->options.estimator, "Estimator: odometry (thesis and core: SLAM issue)")
+  cmd->add_option("--slam", args->options.estimator, "Estimator: odometry, thesis or core")
       ->capture_default_str();
+  cmd->add_option("--slam-params", args->estimator_parameters,
+                  "Overrides of the estimator's parameters: a JSON object, inline or in a file");
   cmd->add_option("--voxel", args->options.map_voxel_size_m, "Map voxel size in metres")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

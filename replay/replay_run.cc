@@ -146,7 +146,7 @@ std::string EncodePcd(const std::vector<Eigen::Vector3d>& points_m) {
 ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& options, const std::string& output_dir,
                        const std::function<void(double)>& on_progress) {
   const WhiskerMask mask = ParseWhiskerConfiguration(options.configuration);
-  std::unique_ptr<Estimator> estimator = MakeEstimator(options.estimator, options.map_voxel_size_m);
+  std::unique_ptr<Estimator> estimator = MakeEstimator(options.estimator, options.map_voxel_size_m, options.estimator_parameters);
   if (options.zeroing_frames < 1) throw std::invalid_argument("zeroing needs at least one frame");
   const DatasetReader reader(dataset_path);
   const DatasetHeader& header = reader.header();
@@ -257,6 +257,7 @@ ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& opt
   j["configuration"] = options.configuration;
   j["enabled_whiskers"] = static_cast<int>(mask.count());
   j["estimator"] = estimator->name();
+  j["estimator_parameters"] = estimator->Parameters();
   j["parameters"] = {{"map_voxel_size_m", options.map_voxel_size_m},
                      {"zeroing_frames", options.zeroing_frames},
                      {"contact_threshold_sigmas", options.inverse.contact_threshold_sigmas}};

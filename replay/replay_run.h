@@ -26,6 +26,7 @@ namespace wb {
 struct ReplayOptions {
   std::string configuration = "S2";  // N1..N8, S1..S8 or custom:<list>
   std::string estimator = "odometry";
+  nlohmann::json estimator_parameters = nlohmann::json::object();  // overrides of its options by name
   double map_voxel_size_m = 0.01;
   // Rest readings averaged for zeroing (RM3 BiasNoiseSamples: 10, whisker.md 1.1);
   // every dataset starts with the robot standing still for 2 s.

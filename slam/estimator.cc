@@ -53,8 +53,15 @@ std::unique_ptr<Estimator> MakeOdometryEstimator(double voxel_size_m) {
   return std::make_unique<OdometryEstimator>(voxel_size_m);
 }
 
-std::unique_ptr<Estimator> MakeEstimator(const std::string& name, double voxel_size_m) {
-  if (name == "odometry") return MakeOdometryEstimator(voxel_size_m);
+std::unique_ptr<Estimator> MakeEstimator(const std::string& name, double voxel_size_m,
+                                         const nlohmann::json& overrides) {
+  if (!overrides.is_object()) throw std::invalid_argument("estimator parameters must be a JSON object");
+  if (name == "odometry") {
+    if (!overrides.empty()) {
+      throw std::invalid_argument("estimator 'odometry' has no parameters; got '" + overrides.dump() + "'");
+    }
+    return MakeOdometryEstimator(voxel_size_m);
+  }
   if (name == "thesis" || name == "core") {
     throw std::invalid_argument("estimator '" + name + "' is not built yet (SLAM issue); available: odometry");
   }

@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <memory>
 #include <string>
 #include <vector>
@@ -52,13 +53,18 @@ class Estimator {
   // rejected; the replay scores the accepted ones against ground truth.
   virtual std::vector<LoopClosure> AcceptedLoopClosures() const { return {}; }
   virtual int RejectedLoopClosures() const { return 0; }
+  // Every parameter in effect (defaults and overrides), for the result's provenance.
+  virtual nlohmann::json Parameters() const { return nlohmann::json::object(); }
 };
 
 // Odometry as the estimate, contacts placed with it into a voxel map: the
 // baseline every SLAM must beat.
 std::unique_ptr<Estimator> MakeOdometryEstimator(double voxel_size_m);
 
-// "odometry"; throws std::invalid_argument for names not built yet or unknown.
-std::unique_ptr<Estimator> MakeEstimator(const std::string& name, double voxel_size_m);
+// "odometry"; `overrides` replaces parameters of the estimator's options by
+// name (a JSON object). Throws std::invalid_argument for an unknown or unbuilt
+// estimator and for an override the estimator does not have.
+std::unique_ptr<Estimator> MakeEstimator(const std::string& name, double voxel_size_m,
+                                         const nlohmann::json& overrides = nlohmann::json::object());
 
 }  // namespace wb

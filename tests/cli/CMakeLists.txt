@@ -36,3 +36,9 @@ set_tests_properties(cli.replay_rejects_an_unknown_configuration PROPERTIES FIXT
 add_test(NAME cli.replay_rejects_a_file_that_is_not_a_dataset
          COMMAND ${expect_failure} "McapReader" $<TARGET_FILE:whiskerbench> replay ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.sh -o ${CMAKE_CURRENT_BINARY_DIR}/never)
 set_tests_properties(cli.replay_rejects_a_file_that_is_not_a_dataset PROPERTIES LABELS unit)
+add_test(NAME cli.replay_rejects_estimator_parameters_that_are_not_json
+         COMMAND ${expect_failure} "--slam-params (inline): not valid JSON at byte" $<TARGET_FILE:whiskerbench> replay ${simulated} --slam-params "{\"a\":" -o ${CMAKE_CURRENT_BINARY_DIR}/never)
+set_tests_properties(cli.replay_rejects_estimator_parameters_that_are_not_json PROPERTIES FIXTURES_REQUIRED simulated_dataset LABELS unit)
+add_test(NAME cli.replay_rejects_parameters_the_estimator_does_not_have
+         COMMAND ${expect_failure} "estimator 'odometry' has no parameters" $<TARGET_FILE:whiskerbench> replay ${simulated} --slam-params "{\"voxel\": 1}" -o ${CMAKE_CURRENT_BINARY_DIR}/never)
+set_tests_properties(cli.replay_rejects_parameters_the_estimator_does_not_have PROPERTIES FIXTURES_REQUIRED simulated_dataset LABELS unit)

@@ -1,2 +1,9 @@
-add_executable(whiskerbench whiskerbench.cc json_argument.cc replay_command.cc simulate_command.cc)
+add_executable(whiskerbench
+  whiskerbench.cc
+  dataset_cache.cc
+  json_argument.cc
+  replay_command.cc
+  simulate_command.cc
+  study_command.cc
+)
 target_link_libraries(whiskerbench PRIVATE wb_robot_model wb_replay CLI11::CLI11)

@@ -10,5 +10,6 @@ namespace wb {
 void AddSimulateCommand(CLI::App& app);
 void AddTracksCommand(CLI::App& app);
 void AddReplayCommand(CLI::App& app);
+void AddStudyCommand(CLI::App& app);
 
 }  // namespace wb

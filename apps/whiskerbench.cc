@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   wb::AddSimulateCommand(app);
   wb::AddTracksCommand(app);
   wb::AddReplayCommand(app);
+  wb::AddStudyCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,4 +1,9 @@
 find_package(ZLIB REQUIRED)  # CRC-32 of MCAP chunks and data section
+
+# The thesis's result tables, embedded so that reports need no file beside the program.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/thesis_results.json)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/data/thesis_results.json WB_THESIS_RESULTS_JSON)
+configure_file(thesis_reference.cc.in ${CMAKE_CURRENT_BINARY_DIR}/thesis_reference.cc @ONLY)
 add_library(wb_replay
   cdr.cc
   dataset_reader.cc
@@ -9,6 +14,8 @@ add_library(wb_replay
   metrics.cc
   replay_run.cc
   ros_messages.cc
+  study.cc
+  ${CMAKE_CURRENT_BINARY_DIR}/thesis_reference.cc
   trajectory.cc
 )
 # replay/ uses the Bullet-free headers of the folders below it (sim_frame.h,

@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <memory>
@@ -49,6 +50,15 @@ void WriteFileAtomically(const std::string& path, const std::string& contents) {
     std::remove(temp.c_str());
     throw std::runtime_error("cannot rename '" + temp + "' to '" + path + "': " + reason);
   }
+}
+
+void MakeDirectories(const std::string& path) {
+  std::error_code error;
+  if (std::filesystem::exists(path, error) && !std::filesystem::is_directory(path, error)) {
+    throw std::runtime_error("output path '" + path + "' exists and is not a folder");
+  }
+  std::filesystem::create_directories(path, error);
+  if (error) throw std::runtime_error("cannot create folder '" + path + "': " + error.message());
 }
 
 }  // namespace wb

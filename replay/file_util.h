@@ -13,4 +13,8 @@ std::string Sha256OfFile(const std::string& path);
 // reader never sees a half-written file. Throws std::runtime_error naming the path.
 void WriteFileAtomically(const std::string& path, const std::string& contents);
 
+// Creates a folder and its missing parents. Throws std::runtime_error naming the
+// path when that fails or when the path exists and is not a folder.
+void MakeDirectories(const std::string& path);
+
 }  // namespace wb

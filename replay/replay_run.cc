@@ -1,7 +1,5 @@
 #include "replay/replay_run.h"
 
-#include <sys/stat.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -86,16 +84,6 @@ LoopClosureCounts ScoreLoopClosures(const std::vector<LoopClosure>& accepted, in
   return counts;
 }
 
-void MakeDirectory(const std::string& dir) {
-  if (::mkdir(dir.c_str(), 0755) != 0 && errno != EEXIST) {
-    throw std::runtime_error("cannot create output folder '" + dir + "': " + std::strerror(errno));
-  }
-  struct stat st;
-  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
-    throw std::runtime_error("output path '" + dir + "' exists and is not a folder");
-  }
-}
-
 std::string SummaryMarkdown(const nlohmann::json& j, const std::vector<LoopErrors>& odom,
                             const std::vector<LoopErrors>& est) {
   std::ostringstream md;
@@ -150,7 +138,7 @@ ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& opt
   if (options.zeroing_frames < 1) throw std::invalid_argument("zeroing needs at least one frame");
   const DatasetReader reader(dataset_path);
   const DatasetHeader& header = reader.header();
-  MakeDirectory(output_dir);
+  MakeDirectories(output_dir);
 
   HallUnitGeometry geometry;
   HallSensorOptions hall;

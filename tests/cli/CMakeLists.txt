@@ -42,3 +42,9 @@ set_tests_properties(cli.replay_rejects_estimator_parameters_that_are_not_json P
 add_test(NAME cli.replay_rejects_parameters_the_estimator_does_not_have
          COMMAND ${expect_failure} "estimator 'odometry' has no parameters" $<TARGET_FILE:whiskerbench> replay ${simulated} --slam-params "{\"voxel\": 1}" -o ${CMAKE_CURRENT_BINARY_DIR}/never)
 set_tests_properties(cli.replay_rejects_parameters_the_estimator_does_not_have PROPERTIES FIXTURES_REQUIRED simulated_dataset LABELS unit)
+add_test(NAME cli.study_results_do_not_depend_on_jobs_or_on_cached_recordings
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study_is_independent_of_jobs.sh $<TARGET_FILE:whiskerbench> ${CMAKE_CURRENT_BINARY_DIR}/study_jobs)
+set_tests_properties(cli.study_results_do_not_depend_on_jobs_or_on_cached_recordings PROPERTIES LABELS integration)
+add_test(NAME cli.study_rejects_an_unknown_track
+         COMMAND ${expect_failure} "unknown study track 'zigzag'" $<TARGET_FILE:whiskerbench> study --tracks zigzag -o ${CMAKE_CURRENT_BINARY_DIR}/never)
+set_tests_properties(cli.study_rejects_an_unknown_track PROPERTIES LABELS unit)

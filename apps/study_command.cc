@@ -1,0 +1,111 @@
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+#include "apps/commands.h"
+#include "apps/dataset_cache.h"
+#include "apps/json_argument.h"
+#include "replay/study.h"
+
+namespace wb {
+
+namespace {
+
+struct StudyArgs {
+  std::string phase = "1";
+  StudyOptions options;
+  std::string estimator_parameters;
+  bool resimulate = false;
+  bool quiet = false;
+};
+
+void RunStudyCommand(StudyArgs& args) {
+  StudyOptions& options = args.options;
+  options.phase = ParseStudyPhase(args.phase);
+  if (!args.estimator_parameters.empty()) {
+    options.replay.estimator_parameters = ReadJsonObjectArgument(args.estimator_parameters, "--slam-params");
+  }
+  const StudyPlan plan = PlanStudy(options);  // a bad grid fails before any simulation
+  const auto start = std::chrono::steady_clock::now();
+
+  DatasetCacheOptions cache;
+  cache.dir = options.output_dir + "/datasets";
+  cache.jobs = options.jobs;
+  cache.resimulate = args.resimulate;
+  cache.quiet = args.quiet;
+  const std::map<DatasetKey, std::string> datasets = EnsureDatasets(plan.datasets, cache);
+
+  const nlohmann::json study = RunStudy(options, plan, datasets, [&](int done, int total) {
+    if (args.quiet) return;
+    std::fprintf(stderr, "\rreplays %d of %d", done, total);
+    std::fflush(stderr);
+  });
+  if (!args.quiet) std::fprintf(stderr, "\n");
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  std::printf("%-8s %-10s %14s %14s %10s %8s %18s\n", "track", "estimator", "odom_rmse_m", "est_rmse_m", "diff_pct",
+              "better", "loops acc/rej/false");
+  for (const std::string& track : plan.tracks) {
+    for (const std::string& estimator : plan.estimators) {
+      double odom = 0.0, est = 0.0, diff = 0.0;
+      int n = 0, better = 0, accepted = 0, rejected = 0, wrong = 0;
+      for (const nlohmann::json& run : study["runs"]) {
+        if (run["track"] != track || run["estimator"] != estimator) continue;
+        odom += run["odom_rmse_m"].get<double>();
+        est += run["est_rmse_m"].get<double>();
+        diff += run["difference_pct"].get<double>();
+        better += run["est_rmse_m"].get<double>() < run["odom_rmse_m"].get<double>();
+        accepted += run["loop_closures"]["accepted"].get<int>();
+        rejected += run["loop_closures"]["rejected"].get<int>();
+        wrong += run["loop_closures"]["false"].get<int>();
+        ++n;
+      }
+      std::printf("%-8s %-10s %14.3f %14.3f %10.1f %5d/%-2d %8d/%d/%d\n", track.c_str(), estimator.c_str(), odom / n,
+                  est / n, diff / n, better, n, accepted, rejected, wrong);
+    }
+  }
+  const std::string phase_dir = options.output_dir + "/" + StudyPhaseName(plan.phase);
+  std::printf("(means over %zu configuration(s) x %zu seed(s), final loop of %d)\n", plan.configurations.size(),
+              plan.seeds.size(), plan.loops);
+  std::printf("report       %s/report.md\nresults      %s/study.json\n", phase_dir.c_str(), phase_dir.c_str());
+  std::printf("wall time    %.1f s with %d job(s)\n", wall_s, options.jobs);
+}
+
+}  // namespace
+
+void AddStudyCommand(CLI::App& app) {
+  auto args = std::make_shared<StudyArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "study", "Run the thesis study protocol (phase 1, phase 2 or the final test) and report it beside the thesis");
+  cmd->add_option("--phase", args->phase,
+                  "1: 16 configurations x 4 tracks x 3 loops; 2: the best 4 x 5 seeds; final: the best x 5 loops")
+      ->check(CLI::IsMember({"1", "2", "final"}))
+      ->capture_default_str();
+  cmd->add_option("--seed", args->options.seed, "Dataset seed (phase 2 uses S, S+1, ...)")->capture_default_str();
+  cmd->add_option("--tracks", args->options.tracks, "Tracks (default: line, u_shape, circle, eight; final adds random)")
+      ->delimiter(',');
+  cmd->add_option("--configs", args->options.configurations,
+                  "Whisker configurations (default: the phase's; see docs/study.md)")
+      ->delimiter(',');
+  cmd->add_option("--estimators", args->options.estimators, "Estimators: odometry, thesis, core")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--loops", args->options.loops, "Loops per track (default: 3; final: 5)");
+  cmd->add_option("--seeds", args->options.seeds, "Seeds per track (default: 5 in phase 2, else 1)");
+  cmd->add_option("-j,--jobs", args->options.jobs, "Simulations and replays in parallel; results do not depend on it")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("-o,--output", args->options.output_dir,
+                  "Study folder: datasets/ (recordings, reused), <phase>/study.json, report.md, runs/")
+      ->capture_default_str();
+  cmd->add_option("--voxel", args->options.replay.map_voxel_size_m, "Map voxel size in metres")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--slam-params", args->estimator_parameters,
+                  "Overrides of the SLAM estimators' parameters: a JSON object, inline or in a file");
+  cmd->add_flag("--resimulate", args->resimulate, "Simulate every dataset again instead of reusing recordings");
+  cmd->add_flag("-q,--quiet", args->quiet, "No progress output");
+  cmd->callback([args] { RunStudyCommand(*args); });
+}
+
+}  // namespace wb

@@ -1,0 +1,105 @@
+#pragma once
+
+// The thesis study protocol (shared/seeds/001, sections 3.2-3.4 and 4.1) over
+// recorded datasets: every (track, configuration, estimator, seed) cell is one
+// replay of the same recording, scored with the metrics module, ranked like
+// the thesis's Appendices, and reported beside the thesis's own figures.
+//
+//   phase 1:  16 configurations x 4 tracks x 3 loops       (Appendices 2-13, Tables 2-3)
+//   phase 2:  the best 4 x 4 tracks x 5 seeds, 3 loops    (Appendices 16-21)
+//   final:    the best configuration x 5 loops, 4 tracks  (Table 4) and the random track (Table 6)
+//
+// Outputs under <output_dir>/<phase>/: study.json (one record per run, for
+// other tools; identical bytes whatever the number of jobs), report.md, and
+// runs/<track>/<config>_<estimator>_seed<seed>/ with each replay's outputs.
+//
+// Simulation is not done here (replay/ never sees the simulator): the caller
+// records the datasets that PlanStudy lists and passes their paths.
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "replay/replay_run.h"
+
+namespace wb {
+
+enum class StudyPhase { kPhase1, kPhase2, kFinal };
+
+// "1", "2" or "final"; throws std::invalid_argument otherwise.
+StudyPhase ParseStudyPhase(const std::string& text);
+// "phase1", "phase2", "final": the phase's folder and its name in study.json.
+std::string StudyPhaseName(StudyPhase phase);
+
+struct StudyOptions {
+  StudyPhase phase = StudyPhase::kPhase1;
+  uint64_t seed = 1;  // dataset seed of the first (phase 2: S, S+1, ...)
+  // Empty: the phase's defaults (see PlanStudy).
+  std::vector<std::string> tracks;
+  std::vector<std::string> configurations;
+  std::vector<std::string> estimators = {"odometry"};
+  int loops = 0;  // 0: 3 in phases 1 and 2, 5 in the final test (thesis 3.4, 4.2)
+  int seeds = 0;  // 0: 5 in phase 2 (thesis 3.4), 1 otherwise
+  int jobs = 1;   // replays in parallel; results do not depend on it
+  std::string output_dir = "study";
+  ReplayOptions replay;  // voxel size, zeroing, estimator parameters (configuration/estimator are set per run)
+};
+
+struct DatasetKey {
+  std::string track;
+  int loops = 0;
+  uint64_t seed = 0;
+  bool operator<(const DatasetKey& other) const;
+};
+// "<track>_<loops>loops_seed<seed>.mcap"
+std::string DatasetFileName(const DatasetKey& key);
+
+// The grid with every default resolved.
+struct StudyPlan {
+  StudyPhase phase = StudyPhase::kPhase1;
+  std::vector<std::string> tracks;
+  std::vector<std::string> configurations;
+  std::string configurations_source;  // why these configurations (for the report)
+  std::vector<std::string> estimators;
+  std::vector<uint64_t> seeds;
+  int loops = 0;
+  // The estimator that ranks configurations: core if it runs, else thesis, else the last one.
+  std::string ranking_estimator;
+  std::vector<DatasetKey> datasets;  // one per (track, seed), in run order
+};
+
+// Defaults: tracks line, u_shape, circle, eight (final: also random);
+// configurations: phase 1 all 16; phase 2 the top 4 by average place in
+// <output_dir>/phase1/study.json when it exists, else the thesis's (S1, S2,
+// N3, S6); final the best of <output_dir>/phase2/study.json, else the
+// thesis's S2. Throws std::invalid_argument for an unknown track,
+// configuration or estimator, or loops/seeds/jobs out of range.
+StudyPlan PlanStudy(const StudyOptions& options);
+
+// Thesis ranking (Appendices 10-13, 16-21): per track, configurations ordered
+// by difference to odometry (best = place 1; ties keep the plan's order), then
+// by average place over the tracks, ties broken by average difference.
+// `field` is a run record's "difference_pct" or "centralized_difference_pct";
+// several seeds of a cell are averaged.
+struct RankedConfiguration {
+  std::string configuration;
+  std::map<std::string, double> difference_pct;  // per track, mean over seeds
+  std::map<std::string, int> place;              // per track
+  double average_difference_pct = 0.0;
+  double average_place = 0.0;
+};
+std::vector<RankedConfiguration> RankConfigurations(const StudyPlan& plan, const nlohmann::json& runs,
+                                                    const std::string& estimator, const std::string& field);
+
+// Replays every cell of the plan (the datasets must be recorded, one path per
+// key), writes study.json and report.md, and returns study.json's content.
+// on_progress(done, total) is called after each replay, from one thread.
+nlohmann::json RunStudy(const StudyOptions& options, const StudyPlan& plan,
+                        const std::map<DatasetKey, std::string>& dataset_paths,
+                        const std::function<void(int, int)>& on_progress = {});
+
+}  // namespace wb

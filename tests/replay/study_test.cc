@@ -1,0 +1,107 @@
+#include "replay/study.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "tests/replay/per_test_directory.h"
+
+namespace wb {
+namespace {
+
+class StudyPlanTest : public PerTestDirectoryTest {
+ protected:
+  StudyOptions Options(StudyPhase phase) const {
+    StudyOptions options;
+    options.phase = phase;
+    options.output_dir = dir_.string();
+    return options;
+  }
+};
+
+TEST_F(StudyPlanTest, PhaseOneIsEverySixteenConfigurationsOnFourTracksWithThreeLoops) {
+  const StudyPlan plan = PlanStudy(Options(StudyPhase::kPhase1));
+  EXPECT_EQ(plan.tracks, (std::vector<std::string>{"line", "u_shape", "circle", "eight"}));
+  ASSERT_EQ(plan.configurations.size(), 16u);
+  EXPECT_EQ(plan.configurations.front(), "N1");
+  EXPECT_EQ(plan.configurations.back(), "S8");
+  EXPECT_EQ(plan.loops, 3);
+  EXPECT_EQ(plan.seeds, (std::vector<uint64_t>{1}));
+  ASSERT_EQ(plan.datasets.size(), 4u);  // one recording per track, replayed for every configuration
+  EXPECT_EQ(DatasetFileName(plan.datasets[2]), "circle_3loops_seed1.mcap");
+}
+
+TEST_F(StudyPlanTest, PhaseTwoTakesTheBestFourOfPhaseOneFromTheSameFolder) {
+  StudyOptions options = Options(StudyPhase::kPhase2);
+  options.seed = 10;
+  EXPECT_EQ(PlanStudy(options).configurations, (std::vector<std::string>{"S1", "S2", "N3", "S6"}))
+      << "without a phase-1 result, the thesis's own choice";
+
+  std::filesystem::create_directories(dir_ / "phase1");
+  nlohmann::json previous;
+  for (const char* c : {"N7", "S3", "N1", "S8", "N2"}) previous["ranking"].push_back({{"config", c}});
+  std::ofstream(dir_ / "phase1" / "study.json") << previous.dump();
+  const StudyPlan plan = PlanStudy(options);
+  EXPECT_EQ(plan.configurations, (std::vector<std::string>{"N7", "S3", "N1", "S8"}));
+  EXPECT_EQ(plan.seeds, (std::vector<uint64_t>{10, 11, 12, 13, 14}));
+  EXPECT_EQ(plan.datasets.size(), 20u);
+}
+
+TEST_F(StudyPlanTest, TheFinalTestRunsTheBestConfigurationForFiveLoopsAndAddsTheRandomTrack) {
+  const StudyPlan plan = PlanStudy(Options(StudyPhase::kFinal));
+  EXPECT_EQ(plan.configurations, (std::vector<std::string>{"S2"}));
+  EXPECT_EQ(plan.loops, 5);
+  EXPECT_EQ(plan.tracks.back(), "random");
+}
+
+TEST_F(StudyPlanTest, RejectsAnUnknownTrackConfigurationOrEstimatorBeforeAnyWork) {
+  StudyOptions options = Options(StudyPhase::kPhase1);
+  options.tracks = {"zigzag"};
+  EXPECT_THROW(PlanStudy(options), std::invalid_argument);
+  options.tracks = {"spin"};  // a calibration manoeuvre, not a study track
+  EXPECT_THROW(PlanStudy(options), std::invalid_argument);
+  options.tracks = {};
+  options.configurations = {"N9"};
+  EXPECT_THROW(PlanStudy(options), std::invalid_argument);
+  options.configurations = {"S2", "S2"};
+  EXPECT_THROW(PlanStudy(options), std::invalid_argument);
+  options.configurations = {};
+  options.estimators = {"magic"};
+  EXPECT_THROW(PlanStudy(options), std::invalid_argument);
+  options.estimators = {"odometry"};
+  options.jobs = 0;
+  EXPECT_THROW(PlanStudy(options), std::invalid_argument);
+}
+
+nlohmann::json RunRecordOf(const std::string& track, const std::string& config, const std::string& estimator,
+                   double difference_pct) {
+  return {{"track", track}, {"config", config}, {"estimator", estimator}, {"difference_pct", difference_pct}};
+}
+
+TEST(RankConfigurations, PlacesPerTrackByDifferenceThenOrdersByAveragePlace) {
+  StudyPlan plan;
+  plan.tracks = {"line", "circle"};
+  plan.configurations = {"N1", "N2", "N3"};
+  const nlohmann::json runs = {RunRecordOf("line", "N1", "core", 10.0),  RunRecordOf("line", "N2", "core", 30.0),
+                               RunRecordOf("line", "N3", "core", 20.0),  RunRecordOf("circle", "N1", "core", 50.0),
+                               RunRecordOf("circle", "N2", "core", 40.0), RunRecordOf("circle", "N3", "core", -5.0),
+                               // another estimator and a second seed of N3 on the line
+                               RunRecordOf("line", "N1", "thesis", 99.0), RunRecordOf("line", "N3", "core", 40.0)};
+  const std::vector<RankedConfiguration> ranked = RankConfigurations(plan, runs, "core", "difference_pct");
+  ASSERT_EQ(ranked.size(), 3u);
+  // line: N2 has 30 %, N3 the mean of its two seeds, also 30 %: the tie keeps the plan order.
+  EXPECT_DOUBLE_EQ(ranked[0].difference_pct.at("line"), 30.0);
+  EXPECT_EQ(ranked[0].configuration, "N2");  // places line 1, circle 2: average 1.5, mean 35 %
+  EXPECT_EQ(ranked[0].place.at("line"), 1);
+  EXPECT_EQ(ranked[0].place.at("circle"), 2);
+  EXPECT_DOUBLE_EQ(ranked[0].average_place, 1.5);
+  EXPECT_DOUBLE_EQ(ranked[0].average_difference_pct, 35.0);
+  EXPECT_EQ(ranked[1].configuration, "N1");  // line 3, circle 1: average 2, mean 30 %
+  EXPECT_DOUBLE_EQ(ranked[1].average_place, 2.0);
+  EXPECT_EQ(ranked[2].configuration, "N3");  // line 2, circle 3: average 2.5
+  EXPECT_DOUBLE_EQ(ranked[2].difference_pct.at("line"), 30.0);
+  EXPECT_DOUBLE_EQ(ranked[2].average_place, 2.5);
+}
+
+}  // namespace
+}  // namespace wb

@@ -55,3 +55,9 @@ else()
   set_tests_properties(replay.metrics_crosscheck PROPERTIES
                        FIXTURES_REQUIRED replay_metrics_fixture LABELS integration)
 endif()
+
+# Independent check of the map format: PCL's own PCD reader, in a program of
+# its own so that PCL's heavy headers stay in one translation unit.
+find_package(PCL 1.13 REQUIRED COMPONENTS common io)
+wb_add_test_program(replay_pcl_tests SOURCES pcd_opens_in_pcl_test.cc LIBS wb_replay ${PCL_LIBRARIES})
+target_include_directories(replay_pcl_tests SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})

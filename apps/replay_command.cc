@@ -4,14 +4,24 @@
 #include "apps/commands.h"
 #include "apps/json_argument.h"
 #include "replay/replay_run.h"
+#include "robot_model/whisker_configurations.h"
 
 namespace wb {
 
 namespace {
 
+// Random faults start after the 2 s standstill at the start of every track
+// (zeroing) and within the first minute, so that every track sees them.
+constexpr double kRandomFaultEarliest_s = 2.5;
+constexpr double kRandomFaultLatest_s = 60.0;
+
 struct ReplayArgs {
   std::string dataset;
   std::string estimator_parameters;
+  std::string faults;
+  int random_faults = 0;
+  uint64_t fault_seed = 1;
+  bool no_fault_detection = false;
   std::string output_dir;
   ReplayOptions options;
   bool quiet = false;
@@ -21,6 +31,18 @@ void RunReplayCommand(ReplayArgs& args) {
   if (!args.estimator_parameters.empty()) {
     args.options.estimator_parameters = ReadJsonObjectArgument(args.estimator_parameters, "--slam-params");
   }
+  args.options.faults = ParseSensorFaultPlan(args.faults, args.fault_seed);
+  if (args.random_faults > 0) {
+    std::vector<int> enabled;
+    const WhiskerMask mask = ParseWhiskerConfiguration(args.options.configuration);
+    for (int w = 0; w < kNumWhiskers; ++w) {
+      if (mask.test(static_cast<size_t>(w))) enabled.push_back(w);
+    }
+    const SensorFaultPlan random = MakeRandomSensorFaultPlan(args.fault_seed, args.random_faults, enabled,
+                                                             kRandomFaultEarliest_s, kRandomFaultLatest_s);
+    args.options.faults.faults.insert(args.options.faults.faults.end(), random.faults.begin(), random.faults.end());
+  }
+  args.options.detect_faults = !args.no_fault_detection;
   const ReplayResult result = RunReplay(args.dataset, args.options, args.output_dir, [&](double fraction) {
     if (args.quiet) return;
     std::fprintf(stderr, "\rreplaying %s: %5.1f %%", args.options.configuration.c_str(), 100.0 * fraction);
@@ -40,6 +62,16 @@ void RunReplayCommand(ReplayArgs& args) {
   std::printf("tips         median %.2f mm, max %.2f mm from the true tips over %zu contacts\n",
               result.tip_error.median_m * 1e3, result.tip_error.max_m * 1e3, result.tip_error.count);
   std::printf("map          %zu points in map.pcd\n", result.map_points);
+  if (!args.options.faults.empty() || !result.fault_declarations.empty()) {
+    std::printf("faults       %zu injected, %lld frame(s) dropped; declared:", args.options.faults.faults.size(),
+                static_cast<long long>(result.dropped_frames));
+    for (const auto& [whisker, declarations] : result.fault_declarations) {
+      for (const SensorHealthMonitor::Declaration& d : declarations) {
+        std::printf(" %d:%s@%.2fs", whisker, d.kind.c_str(), static_cast<double>(d.stamp_ns) * 1e-9);
+      }
+    }
+    std::printf("%s\n", result.fault_declarations.empty() ? " none" : "");
+  }
 }
 
 }  // namespace
@@ -63,6 +95,17 @@ void AddReplayCommand(CLI::App& app) {
   cmd->add_option("--voxel", args->options.map_voxel_size_m, "Map voxel size in metres")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  cmd->add_option("--faults", args->faults,
+                  "Sensor faults to inject: kind:target@start_s,... with kind frozen, zero, saturated, drift "
+                  "(target: whisker) or array (target: array 0-7), and dropped:fraction of Hall frames");
+  cmd->add_option("--random-faults", args->random_faults,
+                  "Also inject this many whisker faults on distinct enabled whiskers, kinds cycling frozen, zero, "
+                  "saturated, drift, starting at seeded times between 2.5 and 60 s")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--fault-seed", args->fault_seed, "Seed of the random faults and dropped frames")
+      ->capture_default_str();
+  cmd->add_flag("--no-fault-detection", args->no_fault_detection,
+                "Use every reading, even from units the health monitor would exclude");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress output");
   cmd->callback([args] { RunReplayCommand(*args); });
 }

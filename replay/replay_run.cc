@@ -152,6 +152,15 @@ ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& opt
     inverse[static_cast<size_t>(w)] = std::make_unique<WhiskerInverse>(calibration, geometry, hall, options.inverse);
   }
 
+  // In fast mode a still mast repeats its reading (no frozen check) and the
+  // healthy residual is about five times the 12-bit one.
+  SensorHealthOptions health;
+  health.clip_lsb = static_cast<int>(std::lround(hall.linear_range_mT / hall.lsb_mT));
+  health.detect_frozen = !hall.fast_8bit_readout;
+  if (hall.fast_8bit_readout) health.implausible_residual_mT *= 2.0;
+  std::vector<SensorHealthMonitor> monitors(kNumWhiskers, SensorHealthMonitor(health));
+  SensorFaultInjector injector(options.faults, health.clip_lsb);
+
   TrackOptions track_options;
   track_options.name = header.track;
   track_options.loops = header.loops;
@@ -162,16 +171,26 @@ ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& opt
   std::vector<int64_t> stamps_ns;
   std::vector<double> tip_errors_m;
   std::vector<SimFrame> rest_frames;
-  auto process = [&](const SimFrame& frame) {
+  std::vector<bool> rest_frame_dropped;
+  ReplayResult result;
+  auto process = [&](const SimFrame& frame, bool hall_dropped) {
     EstimatorFrame input;
     input.stamp_ns = frame.stamp_ns;
     input.T_odom_robot = frame.T_odom_robot;
     input.gyro_radps = frame.gyro_radps;
     input.accel_mps2 = frame.accel_mps2;
-    for (int w = 0; w < kNumWhiskers; ++w) {
+    for (int w = 0; w < kNumWhiskers && !hall_dropped; ++w) {
       const WhiskerInverse* unit = inverse[static_cast<size_t>(w)].get();
       if (unit == nullptr) continue;
-      const WhiskerInverse::Deflection d = unit->Invert(frame.hall_lsb[static_cast<size_t>(w)]);
+      SensorHealthMonitor& monitor = monitors[static_cast<size_t>(w)];
+      const std::array<int16_t, 3>& reading = frame.hall_lsb[static_cast<size_t>(w)];
+      using Verdict = SensorHealthMonitor::Verdict;
+      if (options.detect_faults && monitor.Observe(frame.stamp_ns, reading) != Verdict::kPlausible) continue;
+      const WhiskerInverse::Deflection d = unit->Invert(reading);
+      if (options.detect_faults &&
+          monitor.ObserveResidual(frame.stamp_ns, d.residual_norm_mT) != Verdict::kPlausible) {
+        continue;
+      }
       if (!d.contact) continue;
       const Eigen::Vector3d tip = TipRobot(header.mounts[static_cast<size_t>(w)], d.mast_dir_whisker);
       input.contacts.push_back({w, tip});
@@ -185,20 +204,30 @@ ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& opt
     estimate.push_back(Stamped(frame.stamp_ns, estimator->Process(input)));
     if (on_progress && frame.stamp_ns % 1000000000 == 0) on_progress(frame.stamp_ns * 1e-9 / track.duration_s());
   };
-  const uint64_t frames = reader.ForEachFrame([&](const SimFrame& frame) {
+  const uint64_t frames = reader.ForEachFrame([&](const SimFrame& recorded) {
+    SimFrame frame = recorded;
+    const bool hall_dropped = !injector.Apply(frame.stamp_ns, &frame.hall_lsb);
+    result.dropped_frames += hall_dropped;
     if (rest_frames.size() < static_cast<size_t>(options.zeroing_frames)) {
       rest_frames.push_back(frame);
+      rest_frame_dropped.push_back(hall_dropped);
       if (rest_frames.size() < static_cast<size_t>(options.zeroing_frames)) return;
       for (int w = 0; w < kNumWhiskers; ++w) {
         if (inverse[static_cast<size_t>(w)] == nullptr) continue;
         std::vector<std::array<int16_t, 3>> readings;
-        for (const SimFrame& f : rest_frames) readings.push_back(f.hall_lsb[static_cast<size_t>(w)]);
+        for (size_t i = 0; i < rest_frames.size(); ++i) {
+          if (!rest_frame_dropped[i]) readings.push_back(rest_frames[i].hall_lsb[static_cast<size_t>(w)]);
+        }
+        if (readings.empty()) {
+          throw std::runtime_error("every one of the " + std::to_string(rest_frames.size()) +
+                                   " zeroing frames was dropped; nothing to zero the whiskers on");
+        }
         inverse[static_cast<size_t>(w)]->ZeroAtRest(readings);
       }
-      for (const SimFrame& f : rest_frames) process(f);
+      for (size_t i = 0; i < rest_frames.size(); ++i) process(rest_frames[i], rest_frame_dropped[i]);
       return;
     }
-    process(frame);
+    process(frame, hall_dropped);
   });
   if (frames < static_cast<uint64_t>(options.zeroing_frames)) {
     throw std::runtime_error("dataset '" + dataset_path + "' has " + std::to_string(frames) +
@@ -226,7 +255,6 @@ ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& opt
   }
   loop_ends_s.push_back(last_stamp_s);
 
-  ReplayResult result;
   result.odometry_per_loop = ComputeThesisErrorsPerLoop(ground_truth, odometry, loop_ends_s);
   result.estimate_per_loop = ComputeThesisErrorsPerLoop(ground_truth, estimate, loop_ends_s);
   result.tip_error = ComputeErrorStatistics(tip_errors_m.empty() ? std::vector<double>{0.0} : tip_errors_m);
@@ -275,6 +303,32 @@ ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& opt
                         {"false", closures.false_accepted},
                         {"false_if_beyond", {{"translation_m", kFalseLoopTranslation_m},
                                              {"rotation_deg", kFalseLoopRotation_deg}}}};
+  nlohmann::json injected = nlohmann::json::array();
+  for (const SensorFault& f : options.faults.faults) {
+    injected.push_back({{"kind", SensorFaultKindName(f.kind)},
+                        {f.kind == SensorFaultKind::kArrayLost ? "array" : "whisker", f.target},
+                        {"start_s", f.start_s}});
+  }
+  nlohmann::json detected = nlohmann::json::array();
+  int64_t excluded_total = 0;
+  for (int w = 0; w < kNumWhiskers; ++w) {
+    const SensorHealthMonitor& m = monitors[static_cast<size_t>(w)];
+    if (m.excluded_readings() == 0 && m.declarations().empty()) continue;
+    nlohmann::json declarations = nlohmann::json::array();
+    for (const SensorHealthMonitor::Declaration& d : m.declarations()) {
+      declarations.push_back({{"kind", d.kind}, {"stamp_s", static_cast<double>(d.stamp_ns) * 1e-9}});
+    }
+    detected.push_back({{"whisker", w}, {"declared", declarations}, {"excluded_readings", m.excluded_readings()}});
+    excluded_total += m.excluded_readings();
+    if (!m.declarations().empty()) result.fault_declarations[w] = m.declarations();
+    result.excluded_readings[w] = m.excluded_readings();
+  }
+  j["sensor_faults"] = {{"injected", injected},
+                        {"dropped_frame_fraction", options.faults.dropped_frame_fraction},
+                        {"dropped_frames", result.dropped_frames},
+                        {"detection", options.detect_faults},
+                        {"per_whisker", detected},
+                        {"excluded_readings", excluded_total}};
   j["tip_error"] = StatsJson(result.tip_error);
   j["map_points"] = result.map_points;
 

@@ -13,12 +13,14 @@
 // renamed when complete.
 
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "replay/metrics.h"
+#include "whisker_model/sensor_faults.h"
 #include "whisker_model/whisker_inverse.h"
 
 namespace wb {
@@ -32,6 +34,12 @@ struct ReplayOptions {
   // every dataset starts with the robot standing still for 2 s.
   int zeroing_frames = 10;
   WhiskerInverseOptions inverse;
+  // Faults injected into the raw readings before anything reads them (none by default).
+  SensorFaultPlan faults;
+  // Health monitoring of every enabled unit (SensorHealthMonitor): readings it
+  // finds implausible, and every reading of a unit while it is declared
+  // faulty, are excluded from the contacts.
+  bool detect_faults = true;
 };
 
 struct ReplayResult {
@@ -39,6 +47,10 @@ struct ReplayResult {
   std::vector<LoopErrors> odometry_per_loop;
   std::vector<LoopErrors> estimate_per_loop;
   ErrorStatistics tip_error;  // inverse-model tips against the true tips, enabled whiskers in contact
+  // Per whisker: the faults its monitor declared, and the readings excluded.
+  std::map<int, std::vector<SensorHealthMonitor::Declaration>> fault_declarations;
+  std::map<int, int64_t> excluded_readings;
+  int64_t dropped_frames = 0;
   size_t map_points = 0;
 };
 

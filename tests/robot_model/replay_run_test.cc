@@ -90,5 +90,28 @@ TEST(Replay, UnknownConfigurationAndEstimatorAreRejected) {
   EXPECT_THROW(RunReplay(LineDataset().path, options, ::testing::TempDir() + "/replay_bad"), std::invalid_argument);
 }
 
+
+TEST(Replay, AHealthyDatasetHasNoSensorDeclaredFaulty) {
+  const ReplayResult result = RunReplay(LineDataset().path, ReplayOptions{}, ::testing::TempDir() + "/replay_healthy");
+  EXPECT_TRUE(result.fault_declarations.empty()) << result.json["sensor_faults"].dump();
+}
+
+TEST(Replay, InjectedSensorFaultsAreDeclaredForTheirWhiskersOnlyAndExcluded) {
+  ReplayOptions options;  // S2: arrays 0, 2, 3, 5 and both side arrays
+  options.faults = ParseSensorFaultPlan("frozen:0@5,zero:1@5,saturated:2@5,array:5@10,dropped:0.05", 9);
+  options.faults.faults.push_back({SensorFaultKind::kDrift, 3, 5.0, 0.02});
+  const ReplayResult result = RunReplay(LineDataset().path, options, ::testing::TempDir() + "/replay_faults");
+  std::map<int, std::string> declared;
+  for (const auto& [whisker, declarations] : result.fault_declarations) declared[whisker] = declarations.front().kind;
+  std::map<int, std::string> expected = {{0, "frozen"}, {1, "zero"}, {2, "saturated"}, {3, "implausible"}};
+  for (int w = 40; w < 48; ++w) expected[w] = "zero";
+  EXPECT_EQ(declared, expected) << result.json["sensor_faults"].dump();
+  // Excluded from the moment they were declared to the end: 35 s or 30 s at
+  // 100 Hz, less the dropped frames (never read).
+  EXPECT_GT(result.excluded_readings.at(1), 3200);
+  EXPECT_GT(result.excluded_readings.at(45), 2700);
+  EXPECT_NEAR(static_cast<double>(result.dropped_frames), 0.05 * 4000, 60);
+}
+
 }  // namespace
 }  // namespace wb

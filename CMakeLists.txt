@@ -31,12 +31,13 @@ configure_file(${CMAKE_CURRENT_SOURCE_DIR}/cmake/version.h.in
 #   physics <- whisker_model <- robot_model <- replay
 #                                      slam <- replay
 # slam/ sees frames (odometry, IMU, whisker tips), never the simulator.
-# golden/ joins with its first code (its README.md says what goes there).
+# golden/ (renderer, snapshots, PNG, image comparison) stands alone on Eigen, OSMesa, libpng.
 add_subdirectory(physics)
 add_subdirectory(whisker_model)
 add_subdirectory(robot_model)
 add_subdirectory(slam)
 add_subdirectory(replay)
+add_subdirectory(golden)
 add_subdirectory(apps)
 
 if(WB_BUILD_TESTS)

@@ -1,0 +1,23 @@
+# Offscreen renderer (OSMesa), snapshots, charts, PNG I/O and image comparison.
+# Plain-data inputs: depends on no other folder of the bench.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(PNG REQUIRED)
+
+add_library(wb_golden
+  chart.cc
+  image_compare.cc
+  internal/bitmap_font.cc
+  internal/canvas.cc
+  osmesa_renderer.cc
+  png_io.cc
+  renderer.cc
+  snapshot.cc
+)
+target_include_directories(wb_golden PUBLIC ${PROJECT_SOURCE_DIR})
+# libOSMesa only, never also libGL: libOSMesa exports the whole GL API, and with
+# libGL linked the calls bind to glvnd and go nowhere (evaluation.md 11.1).
+target_link_libraries(wb_golden PUBLIC Eigen3::Eigen PRIVATE PkgConfig::OSMESA PNG::PNG)
+
+# Renders a synthetic scene: wb_snapshot_demo [output directory, default /tmp].
+add_executable(wb_snapshot_demo snapshot_demo.cc)
+target_link_libraries(wb_snapshot_demo PRIVATE wb_golden)

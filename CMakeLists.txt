@@ -30,14 +30,15 @@ configure_file(${CMAKE_CURRENT_SOURCE_DIR}/cmake/version.h.in
 # The folders are the architecture: each one library, each depending only on folders below it.
 #   physics <- whisker_model <- robot_model <- replay
 #                                      slam <- replay
+#                                    golden <- replay
 # slam/ sees frames (odometry, IMU, whisker tips), never the simulator.
 # golden/ (renderer, snapshots, PNG, image comparison) stands alone on Eigen, OSMesa, libpng.
 add_subdirectory(physics)
 add_subdirectory(whisker_model)
 add_subdirectory(robot_model)
 add_subdirectory(slam)
-add_subdirectory(replay)
 add_subdirectory(golden)
+add_subdirectory(replay)
 add_subdirectory(apps)
 
 if(WB_BUILD_TESTS)

@@ -2,6 +2,7 @@ add_executable(whiskerbench
   whiskerbench.cc
   dataset_cache.cc
   json_argument.cc
+  render_command.cc
   replay_command.cc
   simulate_command.cc
   study_command.cc

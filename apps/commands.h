@@ -11,5 +11,6 @@ void AddSimulateCommand(CLI::App& app);
 void AddTracksCommand(CLI::App& app);
 void AddReplayCommand(CLI::App& app);
 void AddStudyCommand(CLI::App& app);
+void AddRenderCommand(CLI::App& app);
 
 }  // namespace wb

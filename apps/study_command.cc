@@ -103,6 +103,8 @@ void AddStudyCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--slam-params", args->estimator_parameters,
                   "Overrides of the SLAM estimators' parameters: a JSON object, inline or in a file");
+  cmd->add_flag("--no-render", [args](int64_t) { args->options.render = false; },
+                "No snapshots or charts (they need OSMesa)");
   cmd->add_flag("--resimulate", args->resimulate, "Simulate every dataset again instead of reusing recordings");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress output");
   cmd->callback([args] { RunStudyCommand(*args); });

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   wb::AddTracksCommand(app);
   wb::AddReplayCommand(app);
   wb::AddStudyCommand(app);
+  wb::AddRenderCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -334,8 +334,10 @@ Image RenderSnapshot(const SnapshotScene& scene, const SnapshotOptions& options)
   DrawPanel(scene, options, layout, &canvas);
   if (!scene.title.empty()) {
     const int title_scale = s + 1;
-    canvas.DrawText(0.5 * (layout.plot.x0 + layout.plot.x1 - TextWidthPx(scene.title, title_scale)),
-                    layout.title_y, title_scale, scene.title, kTextRgb);
+    // Centred over the plot, but never starting left of the margin.
+    const double centred_x = 0.5 * (layout.plot.x0 + layout.plot.x1 - TextWidthPx(scene.title, title_scale));
+    canvas.DrawText(std::max<double>(options.margin_px, centred_x), layout.title_y, title_scale, scene.title,
+                    kTextRgb);
   }
 
   const std::unique_ptr<Renderer> renderer =

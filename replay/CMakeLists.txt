@@ -13,6 +13,7 @@ add_library(wb_replay
   mcap_writer.cc
   metrics.cc
   replay_run.cc
+  run_snapshot.cc
   ros_messages.cc
   study.cc
   ${CMAKE_CURRENT_BINARY_DIR}/thesis_reference.cc
@@ -22,5 +23,5 @@ add_library(wb_replay
 # whisker_layout.h, whisker_inverse.h, whisker_configurations.h, tracks.h) and
 # never includes Bullet; linking their libraries brings Bullet's along.
 target_include_directories(wb_replay PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(wb_replay PUBLIC wb_robot_model wb_slam Eigen3::Eigen ZLIB::ZLIB nlohmann_json::nlohmann_json
+target_link_libraries(wb_replay PUBLIC wb_robot_model wb_slam wb_golden Eigen3::Eigen ZLIB::ZLIB nlohmann_json::nlohmann_json
                       OpenSSL::Crypto)

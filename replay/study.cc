@@ -14,6 +14,8 @@
 
 #include "replay/file_util.h"
 #include "replay/metrics.h"
+#include "replay/run_snapshot.h"
+#include "golden/png_io.h"
 #include "replay/thesis_reference.h"
 #include "robot_model/tracks.h"
 #include "robot_model/whisker_configurations.h"
@@ -299,13 +301,87 @@ void FinalTables(std::ostringstream& md, const StudyPlan& plan, const nlohmann::
   }
 }
 
+// The configuration the pictures show: S2 (the thesis's final choice) where
+// it runs, else the best ranked.
+std::string FeaturedConfiguration(const StudyPlan& plan, const nlohmann::json& study) {
+  for (const std::string& c : plan.configurations) {
+    if (c == kThesisFinalConfiguration) return c;
+  }
+  if (study.contains("ranking") && !study["ranking"].empty()) return study["ranking"][0]["config"];
+  return plan.configurations.front();
+}
+
+const nlohmann::json* FindRun(const nlohmann::json& runs, const std::string& track, const std::string& config,
+                              const std::string& estimator, uint64_t seed) {
+  for (const nlohmann::json& run : runs) {
+    if (run["track"] == track && run["config"] == config && run["estimator"] == estimator && run["seed"] == seed) {
+      return &run;
+    }
+  }
+  return nullptr;
+}
+
+// Per track: the snapshot of the ranking estimator's run of the featured
+// configuration (first seed), and its error per loop beside odometry, the
+// other estimators and, in the final test, the thesis's Table 4.
+void RenderPictures(const StudyPlan& plan, const nlohmann::json& study, const std::string& phase_dir) {
+  static const Rgb8 kPalette[] = {{0, 114, 189}, {217, 83, 25}, {119, 172, 48}, {126, 47, 142}};
+  const std::string config = FeaturedConfiguration(plan, study);
+  const uint64_t seed = plan.seeds.front();
+  MakeDirectories(phase_dir + "/snapshots");
+  MakeDirectories(phase_dir + "/charts");
+  for (const std::string& track : plan.tracks) {
+    const nlohmann::json* featured = FindRun(study["runs"], track, config, plan.ranking_estimator, seed);
+    RenderRunSnapshot(phase_dir + "/" + (*featured)["run_dir"].get<std::string>(), SnapshotOptions{},
+                      phase_dir + "/snapshots/" + track + ".png");
+    std::vector<ChartSeries> series(1);
+    series[0].label = "odometry";
+    series[0].rgb = {kOdometryRgb[0], kOdometryRgb[1], kOdometryRgb[2]};
+    for (const nlohmann::json& loop : (*featured)["per_loop"]) series[0].rmse_m.push_back(loop["odom_rmse_m"]);
+    size_t colour = 0;
+    for (const std::string& e : plan.estimators) {
+      if (e == "odometry") continue;
+      const nlohmann::json* run = FindRun(study["runs"], track, config, e, seed);
+      ChartSeries s;
+      s.label = e;
+      s.rgb = kPalette[colour++ % 4];
+      for (const nlohmann::json& loop : (*run)["per_loop"]) s.rmse_m.push_back(loop["est_rmse_m"]);
+      series.push_back(s);
+    }
+    const nlohmann::json& table4 = ThesisResults()["table4_final_S2_5_loops"];
+    if (plan.phase == StudyPhase::kFinal && config == kThesisFinalConfiguration && table4.contains(track)) {
+      ChartSeries thesis;
+      thesis.label = "thesis SLAM (Table 4)";
+      thesis.rgb = {150, 150, 150};
+      for (size_t k = 0; k < static_cast<size_t>(plan.loops); ++k) {
+        thesis.rmse_m.push_back(k < table4[track]["slam_m"].size() ? table4[track]["slam_m"][k].get<double>()
+                                                                   : std::nan(""));
+      }
+      series.push_back(thesis);
+    }
+    ChartOptions chart;
+    chart.title = track + ", " + config + ": RMSE at the end of each loop";
+    WritePng(phase_dir + "/charts/" + track + ".png", RenderLoopErrorChart(series, chart));
+  }
+}
+
+void PicturesMarkdown(std::ostringstream& md, const StudyPlan& plan, const nlohmann::json& study) {
+  md << "\n## Pictures: " << FeaturedConfiguration(plan, study) << ", " << plan.ranking_estimator << ", seed "
+     << plan.seeds.front() << "\n\nMap coloured by height (low red/orange, high green/blue), ground truth black, "
+     << "odometry purple, estimate blue; 1 m grid. Beside it the RMSE at the end of each loop.\n\n";
+  for (const std::string& track : plan.tracks) {
+    md << "![" << track << " snapshot](snapshots/" << track << ".png)\n![" << track << " error per loop](charts/"
+       << track << ".png)\n\n";
+  }
+}
+
 std::string JoinNames(const std::vector<std::string>& names) {
   std::string out;
   for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
   return out;
 }
 
-std::string ReportMarkdown(const StudyPlan& plan, const nlohmann::json& study) {
+std::string ReportMarkdown(const StudyPlan& plan, const nlohmann::json& study, bool pictures) {
   const nlohmann::json& runs = study["runs"];
   std::ostringstream md;
   md << "# whiskerbench study: " << StudyPhaseName(plan.phase) << "\n\n";
@@ -333,6 +409,7 @@ std::string ReportMarkdown(const StudyPlan& plan, const nlohmann::json& study) {
   if (plan.phase == StudyPhase::kFinal) {
     md << "\n## Final test: RMSE at the end of each loop (thesis Table 4, Table 6)\n\n";
     FinalTables(md, plan, runs);
+    if (pictures) PicturesMarkdown(md, plan, study);
     return md.str();
   }
   const std::vector<RankedConfiguration> ranked = RankConfigurations(plan, runs, plan.ranking_estimator, "difference_pct");
@@ -349,6 +426,9 @@ std::string ReportMarkdown(const StudyPlan& plan, const nlohmann::json& study) {
     SideWhiskerTable(md, plan, ranked, ThesisResults()["table2_difference_pct"]);
     md << "\n## Without and with side whiskers, centralized (thesis Table 3)\n\n";
     SideWhiskerTable(md, plan, ranked_central, ThesisResults()["table3_centralized_difference_pct"]);
+  }
+  if (pictures) PicturesMarkdown(md, plan, study);
+  if (phase1) {
     md << "\n## Per loop (thesis Appendices 2-9)\n\n";
     PerLoopTables(md, plan, runs);
   }
@@ -571,7 +651,8 @@ nlohmann::json RunStudy(const StudyOptions& options, const StudyPlan& plan,
     study["ranking"] = RankingJson(RankConfigurations(plan, study["runs"], plan.ranking_estimator, "difference_pct"));
   }
   WriteFileAtomically(phase_dir + "/study.json", study.dump(2) + "\n");
-  WriteFileAtomically(phase_dir + "/report.md", ReportMarkdown(plan, study));
+  if (options.render) RenderPictures(plan, study, phase_dir);
+  WriteFileAtomically(phase_dir + "/report.md", ReportMarkdown(plan, study, options.render));
   return study;
 }
 

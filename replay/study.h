@@ -10,7 +10,9 @@
 //   final:    the best configuration x 5 loops, 4 tracks  (Table 4) and the random track (Table 6)
 //
 // Outputs under <output_dir>/<phase>/: study.json (one record per run, for
-// other tools; identical bytes whatever the number of jobs), report.md, and
+// other tools; identical bytes whatever the number of jobs), report.md,
+// snapshots/<track>.png and charts/<track>.png (pictures of the featured
+// configuration: S2 where it runs, else the best ranked), and
 // runs/<track>/<config>_<estimator>_seed<seed>/ with each replay's outputs.
 //
 // Simulation is not done here (replay/ never sees the simulator): the caller
@@ -46,6 +48,8 @@ struct StudyOptions {
   int seeds = 0;  // 0: 5 in phase 2 (thesis 3.4), 1 otherwise
   int jobs = 1;   // replays in parallel; results do not depend on it
   std::string output_dir = "study";
+  // A snapshot and a chart of the error per loop per track, in the report.
+  bool render = true;
   ReplayOptions replay;  // voxel size, zeroing, estimator parameters (configuration/estimator are set per run)
 };
 

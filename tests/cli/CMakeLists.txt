@@ -28,7 +28,7 @@ endif()
 
 add_test(NAME cli.replay_scores_a_simulated_dataset
          COMMAND $<TARGET_FILE:whiskerbench> replay ${simulated} --config S2 --quiet -o ${CMAKE_CURRENT_BINARY_DIR}/replay_run)
-set_tests_properties(cli.replay_scores_a_simulated_dataset PROPERTIES FIXTURES_REQUIRED simulated_dataset
+set_tests_properties(cli.replay_scores_a_simulated_dataset PROPERTIES FIXTURES_SETUP replay_run FIXTURES_REQUIRED simulated_dataset
                      PASS_REGULAR_EXPRESSION "odom_rmse_m" LABELS integration)
 add_test(NAME cli.replay_rejects_an_unknown_configuration
          COMMAND ${expect_failure} "unknown whisker configuration 'N9'" $<TARGET_FILE:whiskerbench> replay ${simulated} --config N9 -o ${CMAKE_CURRENT_BINARY_DIR}/never)
@@ -48,3 +48,9 @@ set_tests_properties(cli.study_results_do_not_depend_on_jobs_or_on_cached_record
 add_test(NAME cli.study_rejects_an_unknown_track
          COMMAND ${expect_failure} "unknown study track 'zigzag'" $<TARGET_FILE:whiskerbench> study --tracks zigzag -o ${CMAKE_CURRENT_BINARY_DIR}/never)
 set_tests_properties(cli.study_rejects_an_unknown_track PROPERTIES LABELS unit)
+add_test(NAME cli.render_draws_a_replay_run
+         COMMAND $<TARGET_FILE:whiskerbench> render ${CMAKE_CURRENT_BINARY_DIR}/replay_run --view side -o ${CMAKE_CURRENT_BINARY_DIR}/replay_run_side.png)
+set_tests_properties(cli.render_draws_a_replay_run PROPERTIES FIXTURES_REQUIRED replay_run LABELS integration)
+add_test(NAME cli.render_rejects_a_folder_that_is_not_a_run
+         COMMAND ${expect_failure} "is not a replay result" $<TARGET_FILE:whiskerbench> render ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(cli.render_rejects_a_folder_that_is_not_a_run PROPERTIES LABELS unit)

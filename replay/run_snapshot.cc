@@ -48,8 +48,8 @@ SnapshotScene LoadRunScene(const std::string& run_dir) {
     title.setf(std::ios::fixed);
     title.precision(3);
     title << dataset.at("track").get<std::string>() << " " << result.at("configuration").get<std::string>() << " "
-          << result.at("estimator").get<std::string>() << ": RMSE odom " << result.at("odom_rmse_m").get<double>()
-          << " m, estimate " << result.at("est_rmse_m").get<double>() << " m";
+          << result.at("estimator").get<std::string>() << ": RMSE " << result.at("est_rmse_m").get<double>()
+          << " m (odometry " << result.at("odom_rmse_m").get<double>() << " m)";
     scene.title = title.str();
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error("'" + result_path + "' is not a replay result: " + e.what());

@@ -35,9 +35,11 @@ void RunStudyCommand(StudyArgs& args) {
   cache.quiet = args.quiet;
   const std::map<DatasetKey, std::string> datasets = EnsureDatasets(plan.datasets, cache);
 
-  const nlohmann::json study = RunStudy(options, plan, datasets, [&](int done, int total) {
+  int reused = 0;
+  const nlohmann::json study = RunStudy(options, plan, datasets, [&](int done, int total, int cached) {
+    reused = cached;
     if (args.quiet) return;
-    std::fprintf(stderr, "\rreplays %d of %d", done, total);
+    std::fprintf(stderr, "\rreplays %d of %d (%d reused from an earlier run)", done, total, cached);
     std::fflush(stderr);
   });
   if (!args.quiet) std::fprintf(stderr, "\n");
@@ -68,6 +70,7 @@ void RunStudyCommand(StudyArgs& args) {
   std::printf("(means over %zu configuration(s) x %zu seed(s), final loop of %d)\n", plan.configurations.size(),
               plan.seeds.size(), plan.loops);
   std::printf("report       %s/report.md\nresults      %s/study.json\n", phase_dir.c_str(), phase_dir.c_str());
+  std::printf("replays      %zu, %d reused from an earlier run of this build\n", study["runs"].size(), reused);
   std::printf("wall time    %.1f s with %d job(s)\n", wall_s, options.jobs);
 }
 
@@ -105,6 +108,8 @@ void AddStudyCommand(CLI::App& app) {
                   "Overrides of the SLAM estimators' parameters: a JSON object, inline or in a file");
   cmd->add_flag("--no-render", [args](int64_t) { args->options.render = false; },
                 "No snapshots or charts (they need OSMesa)");
+  cmd->add_flag("--rerun", [args](int64_t) { args->options.reuse_results = false; },
+                "Replay every cell again instead of reusing complete results of this build");
   cmd->add_flag("--resimulate", args->resimulate, "Simulate every dataset again instead of reusing recordings");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress output");
   cmd->callback([args] { RunStudyCommand(*args); });

@@ -52,6 +52,11 @@ void WriteFileAtomically(const std::string& path, const std::string& contents) {
   }
 }
 
+const std::string& ProgramBuildId() {
+  static const std::string id = Sha256OfFile("/proc/self/exe");
+  return id;
+}
+
 void MakeDirectories(const std::string& path) {
   std::error_code error;
   if (std::filesystem::exists(path, error) && !std::filesystem::is_directory(path, error)) {

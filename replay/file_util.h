@@ -13,6 +13,10 @@ std::string Sha256OfFile(const std::string& path);
 // reader never sees a half-written file. Throws std::runtime_error naming the path.
 void WriteFileAtomically(const std::string& path, const std::string& contents);
 
+// SHA-256 of the running program (/proc/self/exe), computed once: cached
+// results are reused only by the very build that made them.
+const std::string& ProgramBuildId();
+
 // Creates a folder and its missing parents. Throws std::runtime_error naming the
 // path when that fails or when the path exists and is not a folder.
 void MakeDirectories(const std::string& path);

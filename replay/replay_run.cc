@@ -326,6 +326,8 @@ ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& opt
   j["enabled_whiskers"] = static_cast<int>(mask.count());
   j["estimator"] = estimator->name();
   j["estimator_parameters"] = estimator->Parameters();
+  j["estimator_overrides"] = options.estimator_parameters;
+  j["build_id"] = ProgramBuildId();
   j["parameters"] = {{"map_voxel_size_m", options.map_voxel_size_m},
                      {"zeroing_frames", options.zeroing_frames},
                      {"contact_threshold_sigmas", options.inverse.contact_threshold_sigmas}};
@@ -388,9 +390,10 @@ ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& opt
   WriteTum(output_dir + "/odom.tum", odometry, "odometry, odom frame (= world at the start)");
   WriteTum(output_dir + "/estimate.tum", estimate, "estimate of '" + estimator->name() + "', world frame");
   WriteFileAtomically(output_dir + "/map.pcd", EncodePcd(map));
-  WriteFileAtomically(output_dir + "/result.json", j.dump(2) + "\n");
   WriteFileAtomically(output_dir + "/summary.md",
                       SummaryMarkdown(j, result.odometry_per_loop, result.estimate_per_loop));
+  // Last: a result.json means every output of the run is complete (the study's cache relies on it).
+  WriteFileAtomically(output_dir + "/result.json", j.dump(2) + "\n");
   if (on_progress) on_progress(1.0);
   return result;
 }

@@ -6,6 +6,7 @@
 #include <exception>
 #include <fstream>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -126,6 +127,41 @@ std::vector<std::string> BestOfPreviousPhase(const std::string& path, size_t cou
     if (best.size() < count) best.push_back(r.at("config").get<std::string>());
   }
   return best;
+}
+
+// What makes a replay's result reusable: the same recording, replay options
+// and build of the program (any rebuild replays again).
+nlohmann::json CellKey(const ReplayOptions& replay, const std::string& dataset_sha256) {
+  nlohmann::json faults = nlohmann::json::array();
+  for (const SensorFault& f : replay.faults.faults) {
+    faults.push_back({SensorFaultKindName(f.kind), f.target, f.start_s, f.drift_per_s});
+  }
+  return {{"dataset_sha256", dataset_sha256},
+          {"configuration", replay.configuration},
+          {"estimator", replay.estimator},
+          {"estimator_overrides", replay.estimator_parameters},
+          {"map_voxel_size_m", replay.map_voxel_size_m},
+          {"zeroing_frames", replay.zeroing_frames},
+          {"contact_threshold_sigmas", replay.inverse.contact_threshold_sigmas},
+          {"faults", faults},
+          {"dropped_frame_fraction", replay.faults.dropped_frame_fraction},
+          {"fault_seed", replay.faults.seed},
+          {"detect_faults", replay.detect_faults},
+          {"build_id", ProgramBuildId()}};
+}
+
+// The result.json of a completed replay with this key; cell.json is written
+// only after every output of the run, so a killed study replays that cell again.
+std::optional<nlohmann::json> CachedResult(const std::string& run_dir, const nlohmann::json& key) {
+  std::ifstream cell(run_dir + "/cell.json");
+  std::ifstream result(run_dir + "/result.json");
+  if (!cell || !result) return std::nullopt;
+  try {
+    if (nlohmann::json::parse(cell) != key) return std::nullopt;
+    return nlohmann::json::parse(result);
+  } catch (const nlohmann::json::exception&) {
+    return std::nullopt;
+  }
 }
 
 // ---- report ---------------------------------------------------------------
@@ -575,7 +611,7 @@ std::vector<RankedConfiguration> RankConfigurations(const StudyPlan& plan, const
 
 nlohmann::json RunStudy(const StudyOptions& options, const StudyPlan& plan,
                         const std::map<DatasetKey, std::string>& dataset_paths,
-                        const std::function<void(int, int)>& on_progress) {
+                        const std::function<void(int, int, int)>& on_progress) {
   const std::string phase_dir = options.output_dir + "/" + StudyPhaseName(plan.phase);
   for (const DatasetKey& key : plan.datasets) {
     if (!dataset_paths.count(key)) throw std::invalid_argument("no dataset recorded for " + DatasetFileName(key));
@@ -588,6 +624,8 @@ nlohmann::json RunStudy(const StudyOptions& options, const StudyPlan& plan,
       }
     }
   }
+  std::map<DatasetKey, std::string> dataset_sha256;
+  for (const DatasetKey& key : plan.datasets) dataset_sha256[key] = Sha256OfFile(dataset_paths.at(key));
   MakeDirectories(phase_dir + "/runs");
   for (const std::string& t : plan.tracks) MakeDirectories(phase_dir + "/runs/" + t);
 
@@ -598,7 +636,7 @@ nlohmann::json RunStudy(const StudyOptions& options, const StudyPlan& plan,
   std::atomic<bool> failed{false};
   std::mutex mutex;
   std::exception_ptr first_error;
-  int done = 0;
+  int done = 0, reused = 0;
   auto work = [&] {
     for (size_t i = next++; i < cells.size() && !failed; i = next++) {
       try {
@@ -607,12 +645,24 @@ nlohmann::json RunStudy(const StudyOptions& options, const StudyPlan& plan,
         replay.configuration = cell.configuration;
         replay.estimator = cell.estimator;
         if (cell.estimator == "odometry") replay.estimator_parameters = nlohmann::json::object();
-        const ReplayResult result = RunReplay(dataset_paths.at({cell.track, plan.loops, cell.seed}), replay,
-                                              phase_dir + "/" + RunFolder(cell));
-        results[i] = RunRecord(cell, plan.loops, result.json);
+        const DatasetKey key{cell.track, plan.loops, cell.seed};
+        const std::string run_dir = phase_dir + "/" + RunFolder(cell);
+        const nlohmann::json cell_key = CellKey(replay, dataset_sha256.at(key));
+        bool cached = false;
+        const std::optional<nlohmann::json> previous =
+            options.reuse_results ? CachedResult(run_dir, cell_key) : std::nullopt;
+        if (previous) {
+          results[i] = RunRecord(cell, plan.loops, *previous);
+          cached = true;
+        } else {
+          const ReplayResult result = RunReplay(dataset_paths.at(key), replay, run_dir);
+          results[i] = RunRecord(cell, plan.loops, result.json);
+          WriteFileAtomically(run_dir + "/cell.json", cell_key.dump(2) + "\n");
+        }
         std::lock_guard<std::mutex> lock(mutex);
         ++done;
-        if (on_progress) on_progress(done, static_cast<int>(cells.size()));
+        reused += cached;
+        if (on_progress) on_progress(done, static_cast<int>(cells.size()), reused);
       } catch (...) {
         std::lock_guard<std::mutex> lock(mutex);
         if (!first_error) first_error = std::current_exception();
@@ -644,7 +694,7 @@ nlohmann::json RunStudy(const StudyOptions& options, const StudyPlan& plan,
                                  {"track", key.track},
                                  {"loops", key.loops},
                                  {"seed", key.seed},
-                                 {"sha256", Sha256OfFile(dataset_paths.at(key))}});
+                                 {"sha256", dataset_sha256.at(key)}});
   }
   study["runs"] = results;
   if (plan.phase != StudyPhase::kFinal) {

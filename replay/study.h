@@ -50,6 +50,8 @@ struct StudyOptions {
   std::string output_dir = "study";
   // A snapshot and a chart of the error per loop per track, in the report.
   bool render = true;
+  // Reuse complete results of this build in the run folders (see RunStudy).
+  bool reuse_results = true;
   ReplayOptions replay;  // voxel size, zeroing, estimator parameters (configuration/estimator are set per run)
 };
 
@@ -101,9 +103,12 @@ std::vector<RankedConfiguration> RankConfigurations(const StudyPlan& plan, const
 
 // Replays every cell of the plan (the datasets must be recorded, one path per
 // key), writes study.json and report.md, and returns study.json's content.
-// on_progress(done, total) is called after each replay, from one thread.
+// A cell whose run folder holds a complete result of the same recording,
+// options and program build is reused, so a killed study continues where it
+// stopped. on_progress(done, total, reused) is called after each cell, from
+// one thread at a time.
 nlohmann::json RunStudy(const StudyOptions& options, const StudyPlan& plan,
                         const std::map<DatasetKey, std::string>& dataset_paths,
-                        const std::function<void(int, int)>& on_progress = {});
+                        const std::function<void(int, int, int)>& on_progress = {});
 
 }  // namespace wb

@@ -54,3 +54,6 @@ set_tests_properties(cli.render_draws_a_replay_run PROPERTIES FIXTURES_REQUIRED 
 add_test(NAME cli.render_rejects_a_folder_that_is_not_a_run
          COMMAND ${expect_failure} "is not a replay result" $<TARGET_FILE:whiskerbench> render ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(cli.render_rejects_a_folder_that_is_not_a_run PROPERTIES LABELS unit)
+add_test(NAME cli.killing_simulate_or_study_leaves_no_truncated_output_and_the_study_resumes
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_leaves_no_truncated_output.sh $<TARGET_FILE:whiskerbench> ${CMAKE_CURRENT_BINARY_DIR}/kill)
+set_tests_properties(cli.killing_simulate_or_study_leaves_no_truncated_output_and_the_study_resumes PROPERTIES LABELS integration)

@@ -6,7 +6,7 @@ set -euo pipefail
 wb=$1
 out=$2
 rm -rf "$out"
-grid=(study --tracks line --configs S2,N3 --loops 1 -q -o "$out")
+grid=(study --tracks line --configs S2,N3 --loops 1 --rerun -q -o "$out")
 "$wb" "${grid[@]}" -j 1 >/dev/null
 cp "$out/phase1/study.json" "$out/study_one_job.json"
 "$wb" "${grid[@]}" -j 2 >/dev/null

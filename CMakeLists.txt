@@ -11,10 +11,23 @@ endif()
 
 option(WB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(WB_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(WB_FUZZ "Build libFuzzer targets (clang; docs/reliability.md)" OFF)
+option(WB_SANITIZE "AddressSanitizer + UndefinedBehaviorSanitizer on everything (CMakePresets.json: asan)" OFF)
 
 # Determinism: same seed, same bytes. No FMA contraction, no fast-math, no -march=native
 # (shared/reference/physics.md section 6, rules 10-11).
 add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra)
+if(WB_SANITIZE OR WB_FUZZ)
+  # Errors are fatal: a sanitizer report fails the test that triggered it.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(WB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "WB_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(PkgConfig REQUIRED)
 # Double-precision Bullet: 2 mm whisker masts on a 29 kg chassis need the headroom.

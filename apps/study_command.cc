@@ -45,25 +45,27 @@ void RunStudyCommand(StudyArgs& args) {
   if (!args.quiet) std::fprintf(stderr, "\n");
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  std::printf("%-8s %-10s %14s %14s %10s %8s %18s\n", "track", "estimator", "odom_rmse_m", "est_rmse_m", "diff_pct",
-              "better", "loops acc/rej/false");
+  std::printf("%-8s %-14s %-10s %12s %12s %9s %8s %19s\n", "track", "faults", "estimator", "odom_rmse_m",
+              "est_rmse_m", "diff_pct", "better", "loops acc/rej/false");
   for (const std::string& track : plan.tracks) {
-    for (const std::string& estimator : plan.estimators) {
-      double odom = 0.0, est = 0.0, diff = 0.0;
-      int n = 0, better = 0, accepted = 0, rejected = 0, wrong = 0;
-      for (const nlohmann::json& run : study["runs"]) {
-        if (run["track"] != track || run["estimator"] != estimator) continue;
-        odom += run["odom_rmse_m"].get<double>();
-        est += run["est_rmse_m"].get<double>();
-        diff += run["difference_pct"].get<double>();
-        better += run["est_rmse_m"].get<double>() < run["odom_rmse_m"].get<double>();
-        accepted += run["loop_closures"]["accepted"].get<int>();
-        rejected += run["loop_closures"]["rejected"].get<int>();
-        wrong += run["loop_closures"]["false"].get<int>();
-        ++n;
+    for (const auto& [faults, fault_plan] : plan.fault_cases) {
+      for (const std::string& estimator : plan.estimators) {
+        double odom = 0.0, est = 0.0, diff = 0.0;
+        int n = 0, better = 0, accepted = 0, rejected = 0, wrong = 0;
+        for (const nlohmann::json& run : study["runs"]) {
+          if (run["track"] != track || run["estimator"] != estimator || run["faults"] != faults) continue;
+          odom += run["odom_rmse_m"].get<double>();
+          est += run["est_rmse_m"].get<double>();
+          diff += run["difference_pct"].get<double>();
+          better += run["est_rmse_m"].get<double>() < run["odom_rmse_m"].get<double>();
+          accepted += run["loop_closures"]["accepted"].get<int>();
+          rejected += run["loop_closures"]["rejected"].get<int>();
+          wrong += run["loop_closures"]["false"].get<int>();
+          ++n;
+        }
+        std::printf("%-8s %-14s %-10s %12.3f %12.3f %9.1f %5d/%-2d %9d/%d/%d\n", track.c_str(), faults.c_str(),
+                    estimator.c_str(), odom / n, est / n, diff / n, better, n, accepted, rejected, wrong);
       }
-      std::printf("%-8s %-10s %14.3f %14.3f %10.1f %5d/%-2d %8d/%d/%d\n", track.c_str(), estimator.c_str(), odom / n,
-                  est / n, diff / n, better, n, accepted, rejected, wrong);
     }
   }
   const std::string phase_dir = options.output_dir + "/" + StudyPhaseName(plan.phase);
@@ -81,8 +83,9 @@ void AddStudyCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "study", "Run the thesis study protocol (phase 1, phase 2 or the final test) and report it beside the thesis");
   cmd->add_option("--phase", args->phase,
-                  "1: 16 configurations x 4 tracks x 3 loops; 2: the best 4 x 5 seeds; final: the best x 5 loops")
-      ->check(CLI::IsMember({"1", "2", "final"}))
+                  "1: 16 configurations x 4 tracks x 3 loops; 2: the best 4 x 5 seeds; final: the best x 5 loops; "
+                  "faults: S2 with 0, 4, 8, 16 faulty whiskers and a lost array")
+      ->check(CLI::IsMember({"1", "2", "final", "faults"}))
       ->capture_default_str();
   cmd->add_option("--seed", args->options.seed, "Dataset seed (phase 2 uses S, S+1, ...)")->capture_default_str();
   cmd->add_option("--tracks", args->options.tracks, "Tracks (default: line, u_shape, circle, eight; final adds random)")

@@ -40,11 +40,25 @@ struct Cell {
   uint64_t seed = 0;
   std::string configuration;
   std::string estimator;
+  size_t fault_case = 0;  // index into StudyPlan::fault_cases
+  std::string fault_name = "none";
 };
 
 std::string RunFolder(const Cell& c) {
-  return "runs/" + c.track + "/" + c.configuration + "_" + c.estimator + "_seed" + std::to_string(c.seed);
+  std::string folder = "runs/" + c.track + "/" + c.configuration + "_" + c.estimator + "_seed" + std::to_string(c.seed);
+  if (c.fault_name != "none") {
+    folder += "_faults_";
+    for (char ch : c.fault_name) folder += ch == ' ' ? '_' : ch;
+  }
+  return folder;
 }
+
+// The fault study's cases (docs/reliability.md): random whisker faults among
+// the enabled whiskers, starting in the first minute, and a lost array.
+constexpr double kFaultsEarliest_s = 2.5;
+constexpr double kFaultsLatest_s = 60.0;
+constexpr int kFaultStudyLostArray = 3;  // a bottom array of S2
+constexpr double kFaultStudyArrayLost_s = 10.0;
 
 std::string Fixed(double value, int digits) {
   std::ostringstream out;
@@ -76,7 +90,11 @@ nlohmann::json RunRecord(const Cell& cell, int loops, const nlohmann::json& resu
                         {"difference_pct", loop["difference_pct"]}});
   }
   const nlohmann::json& last = per_loop.back();
+  int declared_faulty = 0;
+  for (const nlohmann::json& w : result["sensor_faults"]["per_whisker"]) declared_faulty += !w["declared"].empty();
   return {{"track", cell.track},
+          {"faults", cell.fault_name},
+          {"whiskers_declared_faulty", declared_faulty},
           {"config", cell.configuration},
           {"estimator", cell.estimator},
           {"seed", cell.seed},
@@ -350,7 +368,8 @@ std::string FeaturedConfiguration(const StudyPlan& plan, const nlohmann::json& s
 const nlohmann::json* FindRun(const nlohmann::json& runs, const std::string& track, const std::string& config,
                               const std::string& estimator, uint64_t seed) {
   for (const nlohmann::json& run : runs) {
-    if (run["track"] == track && run["config"] == config && run["estimator"] == estimator && run["seed"] == seed) {
+    if (run["track"] == track && run["config"] == config && run["estimator"] == estimator && run["seed"] == seed &&
+        run["faults"] == "none") {
       return &run;
     }
   }
@@ -411,6 +430,27 @@ void PicturesMarkdown(std::ostringstream& md, const StudyPlan& plan, const nlohm
   }
 }
 
+// The fault study: per track and fault case, every estimator's final-loop
+// RMSE against odometry and how many whiskers the monitor declared faulty.
+void FaultTable(std::ostringstream& md, const StudyPlan& plan, const nlohmann::json& runs) {
+  md << "Faults start at seeded times in the first minute (kinds cycle frozen, zero, saturated, drift); the "
+        "array is lost at 10 s. The monitor excludes what it finds (docs/reliability.md).\n\n";
+  md << "| track | faults | estimator | odometry RMSE [m] | estimate RMSE [m] | difference [%] | whiskers declared "
+        "faulty |\n|---|---|---|---|---|---|---|\n";
+  for (const std::string& t : plan.tracks) {
+    for (const auto& [name, fault_plan] : plan.fault_cases) {
+      for (const std::string& e : plan.estimators) {
+        for (const nlohmann::json& run : runs) {
+          if (run["track"] != t || run["faults"] != name || run["estimator"] != e) continue;
+          md << "| " << t << " | " << name << " | " << e << " | " << Fixed(run["odom_rmse_m"], 3) << " | "
+             << Fixed(run["est_rmse_m"], 3) << " | " << Pct(run["difference_pct"]) << " | "
+             << run["whiskers_declared_faulty"].get<int>() << " |\n";
+        }
+      }
+    }
+  }
+}
+
 std::string JoinNames(const std::vector<std::string>& names) {
   std::string out;
   for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
@@ -441,6 +481,12 @@ std::string ReportMarkdown(const StudyPlan& plan, const nlohmann::json& study, b
   if (plan.ranking_estimator == "odometry") {
     md << "\nOnly odometry ran, so every difference is 0 % by definition and the ranking below is the "
           "configuration order. Run with `--estimators odometry,thesis,core` to rank SLAM.\n";
+  }
+  if (plan.phase == StudyPhase::kFaults) {
+    md << "\n## Sensor faults: final-loop RMSE per case\n\n";
+    FaultTable(md, plan, runs);
+    if (pictures) PicturesMarkdown(md, plan, study);
+    return md.str();
   }
   if (plan.phase == StudyPhase::kFinal) {
     md << "\n## Final test: RMSE at the end of each loop (thesis Table 4, Table 6)\n\n";
@@ -477,7 +523,8 @@ StudyPhase ParseStudyPhase(const std::string& text) {
   if (text == "1") return StudyPhase::kPhase1;
   if (text == "2") return StudyPhase::kPhase2;
   if (text == "final") return StudyPhase::kFinal;
-  throw std::invalid_argument("unknown study phase '" + text + "': expected 1, 2 or final");
+  if (text == "faults") return StudyPhase::kFaults;
+  throw std::invalid_argument("unknown study phase '" + text + "': expected 1, 2, final or faults");
 }
 
 std::string StudyPhaseName(StudyPhase phase) {
@@ -485,6 +532,7 @@ std::string StudyPhaseName(StudyPhase phase) {
     case StudyPhase::kPhase1: return "phase1";
     case StudyPhase::kPhase2: return "phase2";
     case StudyPhase::kFinal: return "final";
+    case StudyPhase::kFaults: return "faults";
   }
   throw std::logic_error("unknown study phase");
 }
@@ -519,6 +567,9 @@ StudyPlan PlanStudy(const StudyOptions& options) {
     if (options.phase == StudyPhase::kPhase1) {
       plan.configurations = ThesisConfigurationNames();
       plan.configurations_source = "all 16 of thesis section 3.2.2";
+    } else if (options.phase == StudyPhase::kFaults) {
+      plan.configurations = {kThesisFinalConfiguration};
+      plan.configurations_source = "the thesis's final configuration";
     } else if (options.phase == StudyPhase::kPhase2) {
       const std::string previous = options.output_dir + "/phase1/study.json";
       plan.configurations = BestOfPreviousPhase(previous, kPhase2Configurations);
@@ -564,6 +615,24 @@ StudyPlan PlanStudy(const StudyOptions& options) {
   for (int i = 0; i < seeds; ++i) plan.seeds.push_back(options.seed + static_cast<uint64_t>(i));
   for (const std::string& t : plan.tracks) {
     for (uint64_t s : plan.seeds) plan.datasets.push_back({t, plan.loops, s});
+  }
+  plan.fault_cases.push_back({"none", SensorFaultPlan{}});
+  if (options.phase == StudyPhase::kFaults) {
+    if (plan.configurations.size() != 1) throw std::invalid_argument("the fault study runs one configuration");
+    std::vector<int> enabled;
+    const WhiskerMask mask = ParseWhiskerConfiguration(plan.configurations.front());
+    for (int w = 0; w < kNumWhiskers; ++w) {
+      if (mask.test(static_cast<size_t>(w))) enabled.push_back(w);
+    }
+    for (int count : {4, 8, 16}) {
+      if (static_cast<size_t>(count) > enabled.size()) continue;
+      plan.fault_cases.push_back({std::to_string(count) + " whiskers",
+                                  MakeRandomSensorFaultPlan(options.seed, count, enabled, kFaultsEarliest_s,
+                                                            kFaultsLatest_s)});
+    }
+    SensorFaultPlan array_lost;
+    array_lost.faults.push_back({SensorFaultKind::kArrayLost, kFaultStudyLostArray, kFaultStudyArrayLost_s});
+    plan.fault_cases.push_back({"array " + std::to_string(kFaultStudyLostArray) + " lost", array_lost});
   }
   return plan;
 }
@@ -620,7 +689,9 @@ nlohmann::json RunStudy(const StudyOptions& options, const StudyPlan& plan,
   for (const std::string& t : plan.tracks) {
     for (uint64_t s : plan.seeds) {
       for (const std::string& c : plan.configurations) {
-        for (const std::string& e : plan.estimators) cells.push_back({t, s, c, e});
+        for (size_t f = 0; f < plan.fault_cases.size(); ++f) {
+          for (const std::string& e : plan.estimators) cells.push_back({t, s, c, e, f, plan.fault_cases[f].first});
+        }
       }
     }
   }
@@ -645,6 +716,7 @@ nlohmann::json RunStudy(const StudyOptions& options, const StudyPlan& plan,
         replay.configuration = cell.configuration;
         replay.estimator = cell.estimator;
         if (cell.estimator == "odometry") replay.estimator_parameters = nlohmann::json::object();
+        replay.faults = plan.fault_cases[cell.fault_case].second;
         const DatasetKey key{cell.track, plan.loops, cell.seed};
         const std::string run_dir = phase_dir + "/" + RunFolder(cell);
         const nlohmann::json cell_key = CellKey(replay, dataset_sha256.at(key));
@@ -688,6 +760,8 @@ nlohmann::json RunStudy(const StudyOptions& options, const StudyPlan& plan,
   study["estimators"] = plan.estimators;
   study["ranking_estimator"] = plan.ranking_estimator;
   study["estimator_parameters"] = options.replay.estimator_parameters;
+  study["fault_cases"] = nlohmann::json::array();
+  for (const auto& [name, fault_plan] : plan.fault_cases) study["fault_cases"].push_back(name);
   study["datasets"] = nlohmann::json::array();
   for (const DatasetKey& key : plan.datasets) {
     study["datasets"].push_back({{"file", DatasetFileName(key)},
@@ -697,7 +771,7 @@ nlohmann::json RunStudy(const StudyOptions& options, const StudyPlan& plan,
                                  {"sha256", dataset_sha256.at(key)}});
   }
   study["runs"] = results;
-  if (plan.phase != StudyPhase::kFinal) {
+  if (plan.phase == StudyPhase::kPhase1 || plan.phase == StudyPhase::kPhase2) {
     study["ranking"] = RankingJson(RankConfigurations(plan, study["runs"], plan.ranking_estimator, "difference_pct"));
   }
   WriteFileAtomically(phase_dir + "/study.json", study.dump(2) + "\n");

@@ -8,6 +8,7 @@
 //   phase 1:  16 configurations x 4 tracks x 3 loops       (Appendices 2-13, Tables 2-3)
 //   phase 2:  the best 4 x 4 tracks x 5 seeds, 3 loops    (Appendices 16-21)
 //   final:    the best configuration x 5 loops, 4 tracks  (Table 4) and the random track (Table 6)
+//   faults:   S2 x 4 tracks x 3 loops with 0, 4, 8 and 16 faulty whiskers and a lost array (ours)
 //
 // Outputs under <output_dir>/<phase>/: study.json (one record per run, for
 // other tools; identical bytes whatever the number of jobs), report.md,
@@ -30,11 +31,11 @@
 
 namespace wb {
 
-enum class StudyPhase { kPhase1, kPhase2, kFinal };
+enum class StudyPhase { kPhase1, kPhase2, kFinal, kFaults };
 
-// "1", "2" or "final"; throws std::invalid_argument otherwise.
+// "1", "2", "final" or "faults"; throws std::invalid_argument otherwise.
 StudyPhase ParseStudyPhase(const std::string& text);
-// "phase1", "phase2", "final": the phase's folder and its name in study.json.
+// "phase1", "phase2", "final", "faults": the phase's folder and its name in study.json.
 std::string StudyPhaseName(StudyPhase phase);
 
 struct StudyOptions {
@@ -76,8 +77,13 @@ struct StudyPlan {
   // The estimator that ranks configurations: core if it runs, else thesis, else the last one.
   std::string ranking_estimator;
   std::vector<DatasetKey> datasets;  // one per (track, seed), in run order
+  // Fault cases, each a plan applied at replay ("none" only, outside the fault study).
+  std::vector<std::pair<std::string, SensorFaultPlan>> fault_cases;
 };
 
+// Fault study: S2, the four tracks, 3 loops, cases "none", "4 whiskers",
+// "8 whiskers", "16 whiskers" (MakeRandomSensorFaultPlan over the enabled
+// whiskers, seeded by the dataset seed) and "array 3 lost" (at 10 s).
 // Defaults: tracks line, u_shape, circle, eight (final: also random);
 // configurations: phase 1 all 16; phase 2 the top 4 by average place in
 // <output_dir>/phase1/study.json when it exists, else the thesis's (S1, S2,

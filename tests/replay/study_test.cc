@@ -4,6 +4,8 @@
 
 #include <fstream>
 
+#include "robot_model/whisker_configurations.h"
+
 #include "tests/replay/per_test_directory.h"
 
 namespace wb {
@@ -52,6 +54,22 @@ TEST_F(StudyPlanTest, TheFinalTestRunsTheBestConfigurationForFiveLoopsAndAddsThe
   EXPECT_EQ(plan.configurations, (std::vector<std::string>{"S2"}));
   EXPECT_EQ(plan.loops, 5);
   EXPECT_EQ(plan.tracks.back(), "random");
+}
+
+TEST_F(StudyPlanTest, TheFaultStudyRunsS2WithNoneFourEightSixteenFaultyWhiskersAndALostArray) {
+  const StudyPlan plan = PlanStudy(Options(StudyPhase::kFaults));
+  EXPECT_EQ(plan.configurations, (std::vector<std::string>{"S2"}));
+  ASSERT_EQ(plan.fault_cases.size(), 5u);
+  EXPECT_EQ(plan.fault_cases[0].first, "none");
+  EXPECT_TRUE(plan.fault_cases[0].second.empty());
+  const WhiskerMask s2 = ParseWhiskerConfiguration("S2");
+  for (size_t i = 1; i <= 3; ++i) {
+    const SensorFaultPlan& faults = plan.fault_cases[i].second;
+    EXPECT_EQ(faults.faults.size(), size_t{4} << (i - 1)) << plan.fault_cases[i].first;
+    for (const SensorFault& f : faults.faults) EXPECT_TRUE(s2.test(static_cast<size_t>(f.target))) << f.target;
+  }
+  ASSERT_EQ(plan.fault_cases[4].second.faults.size(), 1u);
+  EXPECT_EQ(plan.fault_cases[4].second.faults[0].kind, SensorFaultKind::kArrayLost);
 }
 
 TEST_F(StudyPlanTest, RejectsAnUnknownTrackConfigurationOrEstimatorBeforeAnyWork) {

@@ -1,3 +1,5 @@
+#include <sys/resource.h>
+
 #include <cstdio>
 #include <memory>
 
@@ -62,6 +64,11 @@ void RunReplayCommand(ReplayArgs& args) {
   std::printf("tips         median %.2f mm, max %.2f mm from the true tips over %zu contacts\n",
               result.tip_error.median_m * 1e3, result.tip_error.max_m * 1e3, result.tip_error.count);
   std::printf("map          %zu points in map.pcd\n", result.map_points);
+  struct rusage usage;
+  ::getrusage(RUSAGE_SELF, &usage);
+  std::printf("speed        estimator %.0f frames/s (%.2f s in Process for the whole run, one thread); peak "
+              "memory of the replay %.0f MB\n",
+              result.estimator_frames_per_s, result.estimator_seconds, usage.ru_maxrss / 1024.0);
   if (!args.options.faults.empty() || !result.fault_declarations.empty()) {
     std::printf("faults       %zu injected, %lld frame(s) dropped; declared:", args.options.faults.faults.size(),
                 static_cast<long long>(result.dropped_frames));

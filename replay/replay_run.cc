@@ -1,6 +1,7 @@
 #include "replay/replay_run.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -253,7 +254,11 @@ ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& opt
     stamps_ns.push_back(frame.stamp_ns);
     ground_truth.push_back(Stamped(frame.stamp_ns, frame.T_world_robot));
     odometry.push_back(Stamped(frame.stamp_ns, frame.T_odom_robot));
-    estimate.push_back(Stamped(frame.stamp_ns, estimator->Process(input)));
+    const auto process_start = std::chrono::steady_clock::now();
+    const Eigen::Isometry3d T_world_robot = estimator->Process(input);
+    result.estimator_seconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - process_start).count();
+    estimate.push_back(Stamped(frame.stamp_ns, T_world_robot));
     if (on_progress && frame.stamp_ns % 1000000000 == 0) on_progress(frame.stamp_ns * 1e-9 / track.duration_s());
   };
   const uint64_t frames = reader.ForEachFrame([&](const SimFrame& recorded) {
@@ -287,7 +292,10 @@ ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& opt
   }
 
   // A pose graph revises the past: score the final trajectory it ends with.
+  const auto finish_start = std::chrono::steady_clock::now();
   const std::vector<Eigen::Isometry3d> optimised = estimator->OptimisedTrajectory();
+  result.estimator_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - finish_start).count();
+  if (result.estimator_seconds > 0) result.estimator_frames_per_s = static_cast<double>(frames) / result.estimator_seconds;
   if (!optimised.empty()) {
     if (optimised.size() != estimate.size()) {
       throw std::logic_error("estimator '" + estimator->name() + "' returned " + std::to_string(optimised.size()) +

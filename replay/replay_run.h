@@ -51,6 +51,11 @@ struct ReplayResult {
   std::map<int, std::vector<SensorHealthMonitor::Declaration>> fault_declarations;
   std::map<int, int64_t> excluded_readings;
   int64_t dropped_frames = 0;
+  // Wall time inside Estimator::Process, and frames per second of it (one
+  // thread): the estimator's own speed, without reading and inverting the
+  // data. Not in result.json, which stays the same bytes for the same run.
+  double estimator_seconds = 0.0;
+  double estimator_frames_per_s = 0.0;
   size_t map_points = 0;
 };
 

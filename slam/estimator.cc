@@ -1,36 +1,14 @@
 #include "slam/estimator.h"
 
-#include <cmath>
-#include <map>
 #include <stdexcept>
-#include <tuple>
+
+#include "slam/core_estimator.h"
+#include "slam/internal/voxel_map.h"
+#include "slam/thesis_estimator.h"
 
 namespace wb {
 
 namespace {
-
-// First point per voxel, in insertion order per key: a std::map keeps the
-// output order independent of hashing, so maps are byte-identical per run.
-class VoxelMap {
- public:
-  explicit VoxelMap(double voxel_size_m) : voxel_size_m_(voxel_size_m) {}
-  void Insert(const Eigen::Vector3d& p_world_m) {
-    const auto key = std::make_tuple(static_cast<long>(std::floor(p_world_m.x() / voxel_size_m_)),
-                                     static_cast<long>(std::floor(p_world_m.y() / voxel_size_m_)),
-                                     static_cast<long>(std::floor(p_world_m.z() / voxel_size_m_)));
-    voxels_.emplace(key, p_world_m);
-  }
-  std::vector<Eigen::Vector3d> Points() const {
-    std::vector<Eigen::Vector3d> points;
-    points.reserve(voxels_.size());
-    for (const auto& [key, point] : voxels_) points.push_back(point);
-    return points;
-  }
-
- private:
-  double voxel_size_m_;
-  std::map<std::tuple<long, long, long>, Eigen::Vector3d> voxels_;
-};
 
 class OdometryEstimator : public Estimator {
  public:
@@ -43,7 +21,7 @@ class OdometryEstimator : public Estimator {
   std::vector<Eigen::Vector3d> Map() const override { return map_.Points(); }
 
  private:
-  VoxelMap map_;
+  internal::VoxelMap map_;
 };
 
 }  // namespace
@@ -62,9 +40,8 @@ std::unique_ptr<Estimator> MakeEstimator(const std::string& name, double voxel_s
     }
     return MakeOdometryEstimator(voxel_size_m);
   }
-  if (name == "thesis" || name == "core") {
-    throw std::invalid_argument("estimator '" + name + "' is not built yet (SLAM issue); available: odometry");
-  }
+  if (name == "core") return MakeCoreEstimator(voxel_size_m, overrides);
+  if (name == "thesis") return MakeThesisEstimator(voxel_size_m, overrides);
   throw std::invalid_argument("unknown estimator '" + name + "': expected odometry, thesis or core");
 }
 

@@ -61,7 +61,7 @@ class Estimator {
 // baseline every SLAM must beat.
 std::unique_ptr<Estimator> MakeOdometryEstimator(double voxel_size_m);
 
-// "odometry"; `overrides` replaces parameters of the estimator's options by
+// "odometry", "core" (core_estimator.h) or "thesis" (thesis_estimator.h); `overrides` replaces parameters of the estimator's options by
 // name (a JSON object). Throws std::invalid_argument for an unknown or unbuilt
 // estimator and for an override the estimator does not have.
 std::unique_ptr<Estimator> MakeEstimator(const std::string& name, double voxel_size_m,

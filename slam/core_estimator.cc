@@ -1,0 +1,441 @@
+#include "slam/core_estimator.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "slam/internal/keyframe_correction.h"
+#include "slam/internal/odometry_scale.h"
+#include "slam/internal/parameters.h"
+#include "slam/internal/pose_graph.h"
+#include "slam/internal/registration.h"
+#include "slam/internal/voxel_map.h"
+#include "slam/se2.h"
+
+namespace wb {
+
+namespace {
+
+using internal::Cloud;
+
+std::vector<internal::NamedParameter> Fields(CoreOptions& o) {
+  return {{"keyframe_distance_m", &o.keyframe_distance_m},
+          {"keyframe_rotation_rad", &o.keyframe_rotation_rad},
+          {"node_voxel_m", &o.node_voxel_m},
+          {"scan_end_gap_m", &o.scan_end_gap_m},
+          {"scan_max_length_m", &o.scan_max_length_m},
+          {"scan_min_points", &o.scan_min_points},
+          {"loop_min_travel_gap_m", &o.loop_min_travel_gap_m},
+          {"loop_search_radius_m", &o.loop_search_radius_m},
+          {"loop_target_window_m", &o.loop_target_window_m},
+          {"loop_max_candidates", &o.loop_max_candidates},
+          {"same_direction_only", &o.same_direction_only},
+          {"loop_target_min_points", &o.loop_target_min_points},
+          {"icp_coarse_correspondence_m", &o.icp_coarse_correspondence_m},
+          {"icp_fine_correspondence_m", &o.icp_fine_correspondence_m},
+          {"icp_max_iterations", &o.icp_max_iterations},
+          {"inlier_distance_m", &o.inlier_distance_m},
+          {"min_inlier_ratio", &o.min_inlier_ratio},
+          {"max_inlier_rmse_m", &o.max_inlier_rmse_m},
+          {"max_correction_m", &o.max_correction_m},
+          {"max_correction_rad", &o.max_correction_rad},
+          {"ambiguity_restarts", &o.ambiguity_restarts},
+          {"ambiguity_tolerance_m", &o.ambiguity_tolerance_m},
+          {"ambiguity_tolerance_rad", &o.ambiguity_tolerance_rad},
+          {"ambiguity_inlier_fraction", &o.ambiguity_inlier_fraction},
+          {"odom_sigma_along_per_m", &o.odom_sigma_along_per_m},
+          {"odom_sigma_lateral_per_m", &o.odom_sigma_lateral_per_m},
+          {"odom_sigma_yaw_per_rad", &o.odom_sigma_yaw_per_rad},
+          {"odom_sigma_yaw_per_s", &o.odom_sigma_yaw_per_s},
+          {"odom_sigma_floor_m", &o.odom_sigma_floor_m},
+          {"odom_sigma_floor_rad", &o.odom_sigma_floor_rad},
+          {"loop_sigma_m", &o.loop_sigma_m},
+          {"loop_sigma_rad", &o.loop_sigma_rad},
+          {"loop_huber_scale", &o.loop_huber_scale},
+          {"optimiser_iterations", &o.optimiser_iterations},
+          {"scale_estimation", &o.scale_estimation},
+          {"scale_refresh_change", &o.scale_refresh_change},
+          {"scale_min_groups", &o.scale.min_groups},
+          {"scale_group_min_whiskers", &o.scale.group_min_whiskers},
+          {"scale_group_max_rms_m", &o.scale.group_max_rms_m},
+          {"scale_min_free_frames", &o.scale.min_free_frames}};
+}
+
+// Odometry motion with its translation scaled by 'scale' (true per odometry distance).
+Se2 Scaled(const Se2& T, double scale) { return {scale * T.x_m, scale * T.y_m, T.yaw_rad}; }
+
+struct Node {
+  Se2 T_odom_node;
+  Se2 T_previous_node;     // raw odometry motion from the previous node
+  int odometry_edge = -1;  // its edge in the pose graph
+  bool reversing = false;  // driven backwards (odometry motion from the previous node)
+  Eigen::Isometry3d T_odom_node_3d = Eigen::Isometry3d::Identity();
+  double travel_m = 0.0;  // odometry path length at the node
+  int64_t stamp_ns = 0;
+  int first_frame = 0;
+  Cloud tips_node_m;  // contacts while the node was the latest, in its frame
+};
+
+class CoreEstimator : public Estimator {
+ public:
+  CoreEstimator(double voxel_size_m, const CoreOptions& options)
+      : options_(options),
+        voxel_size_m_(voxel_size_m),
+        open_node_tips_(options.node_voxel_m),
+        scale_estimator_(options.scale) {}
+
+  std::string name() const override { return "core"; }
+
+  Eigen::Isometry3d Process(const EstimatorFrame& frame) override {
+    const Se2 T_odom_robot = ProjectToSe2(frame.T_odom_robot);
+    const Se2 step = T_odom_frame_.empty() ? Se2{} : last_odom_.inverse() * T_odom_robot;
+    travel_m_ += step.translation().norm();
+    last_odom_ = T_odom_robot;
+    if (options_.scale_estimation) {
+      touching_.clear();
+      tip_forward_m_.clear();
+      for (const TipObservation& tip : frame.contacts) {
+        touching_.push_back(tip.whisker);
+        tip_forward_m_.push_back(tip.tip_robot_m.x());
+      }
+      scale_estimator_.AddFrame(step.x_m, T_odom_robot.yaw_rad, touching_, tip_forward_m_);
+    }
+    const int frame_index = static_cast<int>(T_odom_frame_.size());
+    T_odom_frame_.push_back(frame.T_odom_robot);
+
+    if (nodes_.empty()) {
+      OpenNode(frame, T_odom_robot, frame_index);
+    } else {
+      const Node& last = nodes_.back();
+      const Se2 T_last_robot = last.T_odom_node.inverse() * T_odom_robot;
+      if (travel_m_ - last.travel_m >= options_.keyframe_distance_m ||
+          std::abs(T_last_robot.yaw_rad) >= options_.keyframe_rotation_rad) {
+        CloseNode();
+        RefreshScale();
+        OpenNode(frame, T_odom_robot, frame_index);
+        MaybeCloseScan();
+      }
+    }
+
+    if (!frame.contacts.empty()) {
+      Eigen::Isometry3d T_node_robot = nodes_.back().T_odom_node_3d.inverse() * frame.T_odom_robot;
+      T_node_robot.translation().head<2>() *= scale_;
+      for (const TipObservation& tip : frame.contacts) open_node_tips_.Insert(T_node_robot * tip.tip_robot_m);
+      last_contact_travel_m_ = travel_m_;
+      if (scan_first_node_ < 0) scan_first_node_ = static_cast<int>(nodes_.size()) - 1;
+    }
+    return LiftToIsometry3d(Correction(static_cast<int>(nodes_.size()) - 1)) * frame.T_odom_robot;
+  }
+
+  std::vector<Eigen::Vector3d> Map() const override {
+    const internal::PoseGraph2d graph = FinalGraph();
+    internal::VoxelMap map(voxel_size_m_);
+    const Cloud open_tips = open_node_tips_.Points();
+    for (size_t k = 0; k < nodes_.size(); ++k) {
+      const Se2& T_world_node = graph.pose(static_cast<int>(k));
+      for (const Eigen::Vector3d& p : k + 1 == nodes_.size() ? open_tips : nodes_[k].tips_node_m) {
+        map.Insert(T_world_node * p);
+      }
+    }
+    return map.Points();
+  }
+
+  std::vector<Eigen::Isometry3d> OptimisedTrajectory() const override {
+    const internal::PoseGraph2d graph = FinalGraph();
+    std::vector<int> first_frame;
+    std::vector<Se2> correction;
+    for (size_t k = 0; k < nodes_.size(); ++k) {
+      first_frame.push_back(nodes_[k].first_frame);
+      correction.push_back(graph.pose(static_cast<int>(k)) * nodes_[k].T_odom_node.inverse());
+    }
+    return internal::CorrectFrames(T_odom_frame_, first_frame, correction);
+  }
+
+  std::vector<LoopClosure> AcceptedLoopClosures() const override { return accepted_; }
+  int RejectedLoopClosures() const override { return rejected_; }
+  nlohmann::json Parameters() const override {
+    CoreOptions copy = options_;
+    return internal::ParametersToJson(Fields(copy));
+  }
+
+ private:
+  // The graph with every odometry edge at the final scale estimate, solved:
+  // the scale measured late in the run also corrects its start.
+  internal::PoseGraph2d FinalGraph() const {
+    internal::PoseGraph2d graph = graph_;
+    const double scale = CurrentScale();
+    if (scale != scale_) {
+      RescaleOdometryEdges(scale, &graph);
+      graph.Optimise(options_.optimiser_iterations);
+    }
+    return graph;
+  }
+
+  double CurrentScale() const { return options_.scale_estimation ? scale_estimator_.scale() : 1.0; }
+
+  void RescaleOdometryEdges(double scale, internal::PoseGraph2d* graph) const {
+    for (const Node& node : nodes_) {
+      if (node.odometry_edge >= 0) {
+        graph->set_measurement(static_cast<size_t>(node.odometry_edge), Scaled(node.T_previous_node, scale));
+      }
+    }
+  }
+
+  // Adopts a changed scale estimate into the live graph (a few times per run).
+  void RefreshScale() {
+    const double scale = CurrentScale();
+    if (std::abs(scale - scale_) < options_.scale_refresh_change) return;
+    scale_ = scale;
+    RescaleOdometryEdges(scale_, &graph_);
+    graph_.Optimise(options_.optimiser_iterations);
+  }
+
+  // World-from-odometry correction at node k.
+  Se2 Correction(int k) const { return graph_.pose(k) * nodes_[static_cast<size_t>(k)].T_odom_node.inverse(); }
+
+  void OpenNode(const EstimatorFrame& frame, const Se2& T_odom_robot, int frame_index) {
+    Node node;
+    node.T_odom_node = T_odom_robot;
+    node.T_odom_node_3d = frame.T_odom_robot;
+    node.travel_m = travel_m_;
+    node.stamp_ns = frame.stamp_ns;
+    node.first_frame = frame_index;
+    if (nodes_.empty()) {
+      graph_.AddNode(T_odom_robot);  // world = odometry frame at the start
+    } else {
+      const Node& prev = nodes_.back();
+      const int prev_index = static_cast<int>(nodes_.size()) - 1;
+      const Se2 T_prev_node = prev.T_odom_node.inverse() * T_odom_robot;
+      node.T_previous_node = T_prev_node;
+      node.reversing = T_prev_node.x_m < 0.0;
+      node.odometry_edge = static_cast<int>(graph_.edges().size());
+      graph_.AddNode(graph_.pose(prev_index) * Scaled(T_prev_node, scale_));
+      internal::PoseGraphEdge edge;
+      edge.from = prev_index;
+      edge.to = prev_index + 1;
+      edge.T_from_to = Scaled(T_prev_node, scale_);
+      edge.information = OdometryInformation(T_prev_node, node.travel_m - prev.travel_m,
+                                             static_cast<double>(node.stamp_ns - prev.stamp_ns) * 1e-9);
+      graph_.AddEdge(edge);
+    }
+    nodes_.push_back(std::move(node));
+    open_node_tips_ = internal::VoxelMap(options_.node_voxel_m);
+  }
+
+  void CloseNode() { nodes_.back().tips_node_m = open_node_tips_.Points(); }
+
+  // Diagonal covariance in the earlier node's frame: along and across the
+  // robot's heading, and yaw (gyro scale error on the turn, residual bias over time).
+  Eigen::Matrix3d OdometryInformation(const Se2& T_ab, double travel_m, double dt_s) const {
+    const double along_m = std::max(options_.odom_sigma_floor_m, options_.odom_sigma_along_per_m * travel_m);
+    const double lateral_m = std::max(options_.odom_sigma_floor_m, options_.odom_sigma_lateral_per_m * travel_m);
+    const double yaw_rad =
+        std::max(options_.odom_sigma_floor_rad,
+                 options_.odom_sigma_yaw_per_rad * std::abs(T_ab.yaw_rad) + options_.odom_sigma_yaw_per_s * dt_s);
+    Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
+    information(0, 0) = 1.0 / (along_m * along_m);
+    information(1, 1) = 1.0 / (lateral_m * lateral_m);
+    information(2, 2) = 1.0 / (yaw_rad * yaw_rad);
+    return information;
+  }
+
+  // Called once a node is closed: ends the contact episode after a
+  // contact-free stretch (or when it grew too long) and tries to close loops with it.
+  void MaybeCloseScan() {
+    if (scan_first_node_ < 0) return;
+    const int last_closed = static_cast<int>(nodes_.size()) - 2;
+    const bool ended = travel_m_ - last_contact_travel_m_ >= options_.scan_end_gap_m;
+    const bool too_long = travel_m_ - nodes_[static_cast<size_t>(scan_first_node_)].travel_m >= options_.scan_max_length_m;
+    if (!ended && !too_long) return;
+    const int first = scan_first_node_;
+    scan_first_node_ = -1;
+    int anchor = last_closed;
+    while (anchor > first && nodes_[static_cast<size_t>(anchor)].tips_node_m.empty()) --anchor;
+    // Node poses along the episode from the scaled odometry, then in the anchor's frame.
+    std::vector<Se2> T_first_node(1);
+    for (int n = first + 1; n <= last_closed; ++n) {
+      T_first_node.push_back(T_first_node.back() * Scaled(nodes_[static_cast<size_t>(n)].T_previous_node, scale_));
+    }
+    const Se2 T_anchor_first = T_first_node[static_cast<size_t>(anchor - first)].inverse();
+    Cloud scan_anchor_m;
+    for (int n = first; n <= last_closed; ++n) {
+      const Se2 T_anchor_node = T_anchor_first * T_first_node[static_cast<size_t>(n - first)];
+      for (const Eigen::Vector3d& p : nodes_[static_cast<size_t>(n)].tips_node_m) scan_anchor_m.push_back(T_anchor_node * p);
+    }
+    if (static_cast<int>(scan_anchor_m.size()) < options_.scan_min_points) return;
+    if (TryLoopClosures(anchor, first, scan_anchor_m)) graph_.Optimise(options_.optimiser_iterations);
+  }
+
+  // The nearest node of each earlier pass within the search radius, most recent pass first.
+  std::vector<int> LoopCandidates(int anchor, int scan_first) const {
+    const Node& a = nodes_[static_cast<size_t>(anchor)];
+    const Eigen::Vector2d p_a = graph_.pose(anchor).translation();
+    std::vector<int> candidates;
+    int best = -1;
+    double best_distance_m = 0.0;
+    int previous = -1;
+    for (int n = 0; n < scan_first; ++n) {
+      if (a.travel_m - nodes_[static_cast<size_t>(n)].travel_m < options_.loop_min_travel_gap_m) break;
+      const double distance_m = (graph_.pose(n).translation() - p_a).norm();
+      if (distance_m > options_.loop_search_radius_m) continue;
+      // Masts trail behind their pivots, so an edge driven over the other way
+      // leaves its tips elsewhere: only passes in the same direction compare.
+      if (options_.same_direction_only && nodes_[static_cast<size_t>(n)].reversing != a.reversing) continue;
+      const bool new_pass = previous >= 0 && nodes_[static_cast<size_t>(n)].travel_m -
+                                                     nodes_[static_cast<size_t>(previous)].travel_m >
+                                                 2.0 * options_.loop_search_radius_m;
+      if (new_pass) {
+        candidates.push_back(best);
+        best = -1;
+      }
+      if (best < 0 || distance_m < best_distance_m) {
+        best = n;
+        best_distance_m = distance_m;
+      }
+      previous = n;
+    }
+    if (best >= 0) candidates.push_back(best);
+    std::reverse(candidates.begin(), candidates.end());
+    if (static_cast<int>(candidates.size()) > options_.loop_max_candidates) {
+      candidates.resize(static_cast<size_t>(options_.loop_max_candidates));
+    }
+    return candidates;
+  }
+
+  Cloud TargetAround(int candidate, int scan_first) const {
+    const Node& c = nodes_[static_cast<size_t>(candidate)];
+    const Se2 T_candidate_world = graph_.pose(candidate).inverse();
+    Cloud target_m;
+    for (int n = 0; n < scan_first; ++n) {
+      const Node& node = nodes_[static_cast<size_t>(n)];
+      if (std::abs(node.travel_m - c.travel_m) > options_.loop_target_window_m) continue;
+      const Se2 T_candidate_node = T_candidate_world * graph_.pose(n);
+      for (const Eigen::Vector3d& p : node.tips_node_m) target_m.push_back(T_candidate_node * p);
+    }
+    return target_m;
+  }
+
+  internal::Icp2dOptions IcpOptions() const {
+    internal::Icp2dOptions icp;
+    icp.max_correspondence_m = {options_.icp_coarse_correspondence_m,
+                                0.5 * (options_.icp_coarse_correspondence_m + options_.icp_fine_correspondence_m),
+                                options_.icp_fine_correspondence_m};
+    icp.max_iterations = options_.icp_max_iterations;
+    icp.inlier_distance_m = options_.inlier_distance_m;
+    return icp;
+  }
+
+  bool GoodFit(const internal::Icp2dResult& r) const {
+    return r.converged && r.inlier_ratio >= options_.min_inlier_ratio && r.inlier_rmse_m <= options_.max_inlier_rmse_m;
+  }
+
+  bool Plausible(const Se2& guess, const Se2& fit) const {
+    const Se2 correction = guess.inverse() * fit;
+    return correction.translation().norm() <= options_.max_correction_m &&
+           std::abs(correction.yaw_rad) <= options_.max_correction_rad;
+  }
+
+  // Within the plausible correction region around the guess there must be
+  // one good fit: ICP restarted on two rings around the guess and turned
+  // either way by max_correction_rad must not end in another fit about as
+  // good. A repeated pattern (boxes of one size along a track), a direction
+  // without structure (a scan along a wall) or a scan too small to fix its
+  // heading fails this.
+  bool Ambiguous(internal::ScanMatcher2d& matcher, const Cloud& scan, const Se2& guess,
+                 const internal::Icp2dResult& best, const internal::Icp2dOptions& icp) const {
+    if (options_.ambiguity_restarts <= 0) return false;
+    std::vector<Se2> starts = {guess * Se2{0.0, 0.0, options_.max_correction_rad},
+                               guess * Se2{0.0, 0.0, -options_.max_correction_rad}};
+    for (const double radius_m : {0.5 * options_.max_correction_m, options_.max_correction_m}) {
+      for (int k = 0; k < options_.ambiguity_restarts; ++k) {
+        const double angle_rad = 2.0 * M_PI * k / options_.ambiguity_restarts;
+        starts.push_back(guess * Se2{radius_m * std::cos(angle_rad), radius_m * std::sin(angle_rad), 0.0});
+      }
+    }
+    for (const Se2& start : starts) {
+      const internal::Icp2dResult rival = matcher.Align(scan, start, icp);
+      if (!rival.converged || rival.inlier_ratio < options_.ambiguity_inlier_fraction * best.inlier_ratio ||
+          rival.inlier_rmse_m > options_.max_inlier_rmse_m || !Plausible(guess, rival.T_target_source)) {
+        continue;
+      }
+      const Se2 difference = best.T_target_source.inverse() * rival.T_target_source;
+      if (difference.translation().norm() > options_.ambiguity_tolerance_m ||
+          std::abs(difference.yaw_rad) > options_.ambiguity_tolerance_rad) {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  bool TryLoopClosures(int anchor, int scan_first, const Cloud& scan_anchor_m) {
+    bool added = false;
+    const internal::Icp2dOptions icp = IcpOptions();
+    for (const int candidate : LoopCandidates(anchor, scan_first)) {
+      const Cloud target = TargetAround(candidate, scan_first);
+      if (static_cast<int>(target.size()) < options_.loop_target_min_points) continue;
+      const Se2 guess = graph_.pose(candidate).inverse() * graph_.pose(anchor);
+      internal::ScanMatcher2d matcher(target);
+      const internal::Icp2dResult fit = matcher.Align(scan_anchor_m, guess, icp);
+      if (!GoodFit(fit) || !Plausible(guess, fit.T_target_source) ||
+          Ambiguous(matcher, scan_anchor_m, guess, fit, icp)) {
+        ++rejected_;
+        continue;
+      }
+      internal::PoseGraphEdge edge;
+      edge.from = candidate;
+      edge.to = anchor;
+      edge.T_from_to = fit.T_target_source;
+      edge.information = Eigen::Vector3d(1.0 / (options_.loop_sigma_m * options_.loop_sigma_m),
+                                         1.0 / (options_.loop_sigma_m * options_.loop_sigma_m),
+                                         1.0 / (options_.loop_sigma_rad * options_.loop_sigma_rad))
+                             .asDiagonal();
+      edge.huber_scale = options_.loop_huber_scale;
+      graph_.AddEdge(edge);
+      accepted_.push_back(LoopClosureBetween(candidate, anchor, fit.T_target_source));
+      added = true;
+    }
+    return added;
+  }
+
+  // The measured planar pose with the odometry's height and tilt between the two nodes.
+  LoopClosure LoopClosureBetween(int from, int to, const Se2& T_from_to) const {
+    const Node& f = nodes_[static_cast<size_t>(from)];
+    const Node& t = nodes_[static_cast<size_t>(to)];
+    const Eigen::Isometry3d T_world_from = LiftToIsometry3d(Correction(from)) * f.T_odom_node_3d;
+    const Se2 T_world_to = graph_.pose(from) * T_from_to;
+    const Eigen::Isometry3d T_world_to_3d =
+        LiftToIsometry3d(T_world_to * t.T_odom_node.inverse()) * t.T_odom_node_3d;
+    LoopClosure closure;
+    closure.from_stamp_ns = f.stamp_ns;
+    closure.to_stamp_ns = t.stamp_ns;
+    closure.T_from_to = T_world_from.inverse() * T_world_to_3d;
+    return closure;
+  }
+
+  CoreOptions options_;
+  double voxel_size_m_;
+  std::vector<Eigen::Isometry3d> T_odom_frame_;
+  std::vector<Node> nodes_;
+  internal::VoxelMap open_node_tips_;
+  internal::PoseGraph2d graph_;
+  Se2 last_odom_;
+  double travel_m_ = 0.0;
+  double last_contact_travel_m_ = 0.0;
+  int scan_first_node_ = -1;
+  std::vector<LoopClosure> accepted_;
+  int rejected_ = 0;
+  internal::OdometryScaleEstimator scale_estimator_;
+  double scale_ = 1.0;  // true per odometry distance in the live graph's edges
+  std::vector<int> touching_;
+  std::vector<double> tip_forward_m_;
+};
+
+}  // namespace
+
+std::unique_ptr<Estimator> MakeCoreEstimator(double voxel_size_m, const nlohmann::json& overrides) {
+  if (!(voxel_size_m > 0.0)) throw std::invalid_argument("voxel size must be positive");
+  CoreOptions options;
+  internal::ApplyOverrides("core", overrides, Fields(options));
+  return std::make_unique<CoreEstimator>(voxel_size_m, options);
+}
+
+}  // namespace wb

@@ -1,0 +1,77 @@
+#pragma once
+
+// Self-calibration of the odometry's distance scale from the whiskers alone.
+// The eight whiskers of one array sit one behind the other at known places on
+// the robot; when the robot drives straight over an edge (a box's front or
+// back, a wall's end), each of them starts (or stops) touching it when the
+// robot has moved by the difference of their tips' forward coordinates. The
+// odometry's distance between those events, regressed on the tips' forward
+// coordinates, gives true distance per odometry distance: the screws slip
+// about 6-9 % (docs/odometry.md), which no loop closure can see, since a
+// uniformly scaled loop still closes.
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace wb {
+namespace internal {
+
+struct OdometryScaleOptions {
+  int min_free_frames = 10;         // a whisker free this long before an onset (2 cm at 0.2 m/s): no chatter
+  double group_max_travel_m = 0.7;  // events of one edge lie within the whisker field's length (0.525 m)
+  double group_max_turn_rad = 0.05;  // the robot drives straight while one edge passes
+  int group_min_whiskers = 4;
+  double group_min_spread_m = 0.2;    // of the tips' forward coordinates
+  double group_max_rms_m = 0.01;      // fit residual: one straight edge
+  double min_scale = 0.8;             // plausible true/odometry distance ratios
+  double max_scale = 1.25;
+  // Edges measured before the estimate is used: with the sparse N3 (8-9
+  // edges in 3 loops) the estimate scattered by 4 % and cost more than it gave.
+  int min_groups = 10;
+};
+
+class OdometryScaleEstimator {
+ public:
+  explicit OdometryScaleEstimator(const OdometryScaleOptions& options) : options_(options) {}
+
+  // One frame: the robot's forward odometry displacement since the previous
+  // frame [m], the odometry heading [rad], and per whisker index whether it
+  // touches and its tip's forward coordinate in the robot frame [m].
+  void AddFrame(double forward_step_m, double yaw_rad, const std::vector<int>& touching_whiskers,
+                const std::vector<double>& tip_forward_m);
+
+  // True distance per odometry distance: the weighted median of the edges'
+  // estimates, 1 until min_groups edges have been measured.
+  double scale() const { return scale_; }
+  int groups() const { return static_cast<int>(estimates_.size()); }
+
+ private:
+  struct Event {
+    int whisker = 0;
+    double tip_forward_m = 0.0;
+    double s_m = 0.0;
+  };
+  struct Group {
+    std::vector<Event> events;
+    double first_s_m = 0.0;
+    double yaw_rad = 0.0;
+  };
+  struct WhiskerState {
+    bool touching = false;
+    int frames_in_state = 0;
+    double last_tip_forward_m = 0.0;
+  };
+
+  void AddEvent(int group_key, const Event& event, double yaw_rad);
+  void Evaluate(const Group& group);
+
+  OdometryScaleOptions options_;
+  double s_m_ = 0.0;  // summed forward odometry displacement
+  std::vector<WhiskerState> whiskers_;
+  std::vector<Group> open_groups_;  // per (array, onset or release): 2 * whisker / 8 + release
+  std::vector<std::pair<double, double>> estimates_;  // (scale, weight)
+  double scale_ = 1.0;
+};
+
+}  // namespace internal
+}  // namespace wb

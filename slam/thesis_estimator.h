@@ -1,0 +1,50 @@
+#pragma once
+
+// "thesis": the lidarslam_ros2 pipeline as the thesis adapted it (slam.md
+// sections 2-5), the baseline "core" must beat. Front end: scan-to-map GICP of
+// every frame's whisker tips, its pose replacing odometry (odometry only as the
+// guess), a submap every trans_for_mapupdate of translation. Back end: at each
+// submap, the nearest earlier submap beyond a travelled-distance gap and within
+// a search radius, GICP from the identity, accepted on the fitness score alone;
+// pose graph with identity information, the front end never corrected.
+
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "slam/estimator.h"
+
+namespace wb {
+
+// Every parameter of "thesis"; the comment says where each default comes from
+// (slam.md section 4 tables; "thesis" = shared/seeds/001, section on the SLAM package).
+struct ThesisOptions {
+  // scan_matcher
+  double trans_for_mapupdate_m = 1.5;  // lidarslam.yaml and code default
+  // lidarslam.yaml has 0.5, which merges a <= 64-tip scan into a handful of
+  // points (slam.md 5.1); the thesis "modified [the package] to work with
+  // smaller amount of data", so no input filter.
+  double vg_size_for_input_m = 0.0;
+  double vg_size_for_map_m = 0.1;        // code default and lidarslam.yaml
+  int num_targeted_cloud = 20;           // lidarslam.yaml
+  double gicp_corr_dist_threshold_m = 5.0;  // code default and all yamls
+  int gicp_k_correspondences = 20;       // gicp_omp default k_correspondences_
+  int gicp_max_iterations = 200;         // gicp_omp default max_iterations_
+  bool use_odom = true;                  // foxy lidarslam.yaml; guess = last * odom_prev^-1 * odom_now
+  // A submap holds the scans since the previous one: one frame's tips alone
+  // (lidarslam's submap is the keyframe's scan) would leave the map nearly empty.
+  bool accumulate_scans = true;
+  // graph_based_slam
+  double voxel_leaf_size_m = 0.1;                  // lidarslam.yaml
+  double threshold_loop_closure_score_m2 = 0.7;    // lidarslam.yaml
+  double distance_loop_closure_m = 0.5;            // thesis: minimum 0.5 m travelled
+  double range_of_searching_loop_closure_m = 5.0;  // thesis maximum 5 m, as the Euclidean bound (slam.md 4)
+  int search_submap_num = 2;                       // lidarslam.yaml
+  int num_adjacent_pose_constraints = 5;           // code and yamls
+  double loop_gicp_corr_dist_m = 30.0;             // hard-coded in the back end
+  int loop_gicp_max_iterations = 100;              // back-end GICP
+  int optimiser_iterations = 10;                   // g2o optimize(10)
+};
+
+std::unique_ptr<Estimator> MakeThesisEstimator(double voxel_size_m, const nlohmann::json& overrides);
+
+}  // namespace wb

@@ -1,0 +1,124 @@
+#include "slam/core_estimator.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "slam/estimator.h"
+
+namespace wb {
+namespace {
+
+// A line track over a repeated pattern: identical diamond-shaped boxes every
+// 0.5 m, driven forward to x = 7 m, back in reverse and forward again (core
+// compares passes driven the same way). Odometry is exact but for a 0.35 m
+// slip at the first turn-around, so on the second forward pass it puts the
+// robot 0.35 m ahead of where it was on the first: the nearest-looking box is
+// the neighbour of the right one (0.15 m away), the right one 0.35 m.
+struct SyntheticRun {
+  std::vector<EstimatorFrame> frames;
+  std::vector<Eigen::Isometry3d> T_world_robot;
+};
+
+constexpr double kBoxSpacing_m = 0.5;
+
+bool OnABox(double x_m, double y_m) {
+  for (int k = 0; k < 17; ++k) {  // x = 1 .. 9 m: the pattern runs on past the turn-around
+    if (std::abs(x_m - (1.0 + kBoxSpacing_m * k)) + std::abs(y_m) < 0.15) return true;
+  }
+  return false;
+}
+
+Eigen::Isometry3d AtX(double x_m) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation().x() = x_m;
+  return T;
+}
+
+SyntheticRun RepeatedPatternRun() {
+  SyntheticRun run;
+  const double step_m = 0.2 / 100.0;  // 0.2 m/s at 100 Hz
+  double x_m = 0.0, odom_x_m = 0.0;
+  const int out_frames = static_cast<int>(7.0 / step_m);
+  for (int i = 0; i < 3 * out_frames; ++i) {
+    const bool reverse = i >= out_frames && i < 2 * out_frames;
+    if (i > 0) {
+      x_m += reverse ? -step_m : step_m;
+      odom_x_m += reverse ? -step_m : step_m;
+      if (i == out_frames) odom_x_m += 0.35;
+    }
+    EstimatorFrame frame;
+    frame.stamp_ns = static_cast<int64_t>(i) * 10000000;
+    frame.T_odom_robot = AtX(odom_x_m);
+    for (int array = 0; array < 5; ++array) {
+      for (int column = 0; column < 8; ++column) {
+        const Eigen::Vector3d tip_robot_m(-0.2625 + 0.075 * column, -0.1 + 0.05 * array, 0.1);
+        if (OnABox(x_m + tip_robot_m.x(), tip_robot_m.y())) frame.contacts.push_back({array * 8 + column, tip_robot_m});
+      }
+    }
+    run.frames.push_back(frame);
+    run.T_world_robot.push_back(AtX(x_m));
+  }
+  return run;
+}
+
+// Accepted closures whose relative pose is off the truth by more than the
+// replay's 0.2 m / 5 deg.
+int FalseClosures(const Estimator& estimator, const SyntheticRun& run) {
+  int wrong = 0;
+  for (const LoopClosure& c : estimator.AcceptedLoopClosures()) {
+    const Eigen::Isometry3d& from = run.T_world_robot[static_cast<size_t>(c.from_stamp_ns / 10000000)];
+    const Eigen::Isometry3d& to = run.T_world_robot[static_cast<size_t>(c.to_stamp_ns / 10000000)];
+    const Eigen::Isometry3d error = (from.inverse() * to).inverse() * c.T_from_to;
+    if (error.translation().norm() > 0.2 || Eigen::AngleAxisd(error.rotation()).angle() > 5.0 * M_PI / 180.0) ++wrong;
+  }
+  return wrong;
+}
+
+std::unique_ptr<Estimator> Replayed(const SyntheticRun& run, const nlohmann::json& overrides) {
+  std::unique_ptr<Estimator> estimator = MakeCoreEstimator(0.01, overrides);
+  for (const EstimatorFrame& frame : run.frames) estimator->Process(frame);
+  return estimator;
+}
+
+TEST(CoreEstimator, ALoopCandidateOnARepeatedPatternIsRejectedNotClosedFalsely) {
+  const SyntheticRun run = RepeatedPatternRun();
+  const auto estimator = Replayed(run, nlohmann::json::object());
+  EXPECT_GT(estimator->RejectedLoopClosures(), 0);
+  EXPECT_EQ(FalseClosures(*estimator, run), 0);
+}
+
+TEST(CoreEstimator, WithoutTheAmbiguityTestTheSameRunClosesAFalseLoop) {
+  // Shows that the previous test guards something: the fit alone is fooled.
+  const SyntheticRun run = RepeatedPatternRun();
+  const auto estimator = Replayed(run, {{"ambiguity_restarts", 0}});
+  EXPECT_GT(FalseClosures(*estimator, run), 0);
+}
+
+TEST(CoreEstimator, ReturnsAnOptimisedPoseForEveryFrameAndTheSameOnesEveryRun) {
+  const SyntheticRun run = RepeatedPatternRun();
+  const auto a = Replayed(run, nlohmann::json::object());
+  const auto b = Replayed(run, nlohmann::json::object());
+  const std::vector<Eigen::Isometry3d> ta = a->OptimisedTrajectory();
+  const std::vector<Eigen::Isometry3d> tb = b->OptimisedTrajectory();
+  ASSERT_EQ(ta.size(), run.frames.size());
+  ASSERT_EQ(tb.size(), run.frames.size());
+  for (size_t i = 0; i < ta.size(); ++i) ASSERT_TRUE(ta[i].matrix() == tb[i].matrix()) << "frame " << i;
+  EXPECT_EQ(a->Map(), b->Map());
+}
+
+TEST(CoreEstimator, WithoutContactsTheEstimateIsTheOdometry) {
+  const SyntheticRun run = RepeatedPatternRun();
+  std::unique_ptr<Estimator> estimator = MakeCoreEstimator(0.01, nlohmann::json::object());
+  for (EstimatorFrame frame : run.frames) {
+    frame.contacts.clear();
+    const Eigen::Isometry3d T = estimator->Process(frame);
+    ASSERT_LT((T.translation() - frame.T_odom_robot.translation()).norm(), 1e-12);
+  }
+  EXPECT_TRUE(estimator->AcceptedLoopClosures().empty());
+  EXPECT_TRUE(estimator->Map().empty());
+}
+
+}  // namespace
+}  // namespace wb

@@ -9,5 +9,5 @@ cmake --build --preset asan -j"$(nproc)"
 ctest --preset asan
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 build-asan/apps/whiskerbench simulate --track line --duration 20 --quiet -o build-asan/leak_check.mcap >/dev/null
-build-asan/apps/whiskerbench replay build-asan/leak_check.mcap --config S2 --quiet -o build-asan/leak_check_run >/dev/null
+build-asan/apps/whiskerbench replay build-asan/leak_check.mcap --config S2 --slam core --quiet -o build-asan/leak_check_run >/dev/null
 echo "sanitizers: unit tests and a replay ran without a report"

@@ -11,7 +11,7 @@ wb_add_test_program(golden_tests
 add_executable(golden_check golden_check.cc)
 target_link_libraries(golden_check PRIVATE wb_replay wb_golden)
 set(WB_GOLDEN_DATA ${PROJECT_SOURCE_DIR}/golden/data)
-set(WB_GOLDEN_ESTIMATOR odometry)
+set(WB_GOLDEN_ESTIMATOR core)  # the SLAM the goldens guard
 foreach(track line u_shape circle eight)
   add_test(NAME golden.simulate_${track}
            COMMAND $<TARGET_FILE:whiskerbench> simulate --track ${track} --loops 1 --seed 1 --quiet

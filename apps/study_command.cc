@@ -93,7 +93,7 @@ void AddStudyCommand(CLI::App& app) {
   cmd->add_option("--configs", args->options.configurations,
                   "Whisker configurations (default: the phase's; see docs/study.md)")
       ->delimiter(',');
-  cmd->add_option("--estimators", args->options.estimators, "Estimators: odometry, thesis, core")
+  cmd->add_option("--estimators", args->options.estimators, "Estimators to compare: odometry, thesis, core")
       ->delimiter(',')
       ->capture_default_str();
   cmd->add_option("--loops", args->options.loops, "Loops per track (default: 3; final: 5)");

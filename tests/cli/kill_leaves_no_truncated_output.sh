@@ -23,7 +23,7 @@ if wait $pid; then echo "simulate ignored SIGINT"; exit 1; fi
 grep -q "interrupted; no dataset written" "$out/interrupted.err"
 if compgen -G "$out/interrupted.mcap*" >/dev/null; then echo "SIGINT left $(ls "$out"/interrupted.mcap*)"; exit 1; fi
 
-grid=(study --tracks line --configs S2,N3,S1,N1 --loops 1 -j 1 -q --no-render)
+grid=(study --tracks line --configs S2,N3,S1,N1 --estimators odometry,core --loops 1 -j 1 -q --no-render)
 "$wb" "${grid[@]}" -o "$out/reference" >/dev/null
 mkdir -p "$out/killed"
 cp -r "$out/reference/datasets" "$out/killed/"  # the same recording: the study goes straight to replaying
@@ -42,7 +42,7 @@ for run in "$out"/killed/phase1/runs/line/*/; do
   "$wb" render "$run" -o "$out/check.png" >/dev/null
 done
 
-"$wb" "${grid[@]}" -o "$out/killed" | tee "$out/rerun.out" | grep -E "^replays +4, [1-3] reused" >/dev/null ||
+"$wb" "${grid[@]}" -o "$out/killed" | tee "$out/rerun.out" | grep -E "^replays +8, [1-7] reused" >/dev/null ||
   { cat "$out/rerun.out"; echo "the re-run did not continue from the completed replays"; exit 1; }
 cmp "$out/reference/phase1/study.json" "$out/killed/phase1/study.json"
 echo "no truncated output after SIGKILL/SIGINT; the killed study resumed to the same study.json"

@@ -6,7 +6,7 @@ set -euo pipefail
 wb=$1
 out=$2
 rm -rf "$out"
-grid=(study --tracks line --configs S2,N3 --loops 1 --rerun -q -o "$out")
+grid=(study --tracks line --configs S2,N3 --estimators odometry,core --loops 1 --rerun -q -o "$out")
 "$wb" "${grid[@]}" -j 1 >/dev/null
 cp "$out/phase1/study.json" "$out/study_one_job.json"
 "$wb" "${grid[@]}" -j 2 >/dev/null
@@ -16,7 +16,7 @@ head -c 1000 "$out/datasets/line_1loops_seed1.mcap" > "$out/truncated" && mv "$o
 "$wb" "${grid[@]}" -j 2 2>"$out/stderr" >/dev/null || { cat "$out/stderr"; exit 1; }
 cmp "$out/study_one_job.json" "$out/phase1/study.json"
 
-for key in '"track": "line"' '"config": "S2"' '"config": "N3"' '"estimator": "odometry"' '"seed": 1' '"loops": 1' \
+for key in '"track": "line"' '"config": "S2"' '"config": "N3"' '"estimator": "odometry"' '"estimator": "core"' '"seed": 1' '"loops": 1' \
            '"odom_rmse_m"' '"est_rmse_m"' '"per_loop"' '"odom_centralized_rmse_m"' '"est_centralized_rmse_m"' \
            '"difference_pct"' '"loop_closures"' '"accepted"' '"rejected"' '"false"'; do
   grep -q "$key" "$out/phase1/study.json" || { echo "study.json lacks $key"; exit 1; }

@@ -50,21 +50,10 @@ void RunStudyCommand(StudyArgs& args) {
   for (const std::string& track : plan.tracks) {
     for (const auto& [faults, fault_plan] : plan.fault_cases) {
       for (const std::string& estimator : plan.estimators) {
-        double odom = 0.0, est = 0.0, diff = 0.0;
-        int n = 0, better = 0, accepted = 0, rejected = 0, wrong = 0;
-        for (const nlohmann::json& run : study["runs"]) {
-          if (run["track"] != track || run["estimator"] != estimator || run["faults"] != faults) continue;
-          odom += run["odom_rmse_m"].get<double>();
-          est += run["est_rmse_m"].get<double>();
-          diff += run["difference_pct"].get<double>();
-          better += run["est_rmse_m"].get<double>() < run["odom_rmse_m"].get<double>();
-          accepted += run["loop_closures"]["accepted"].get<int>();
-          rejected += run["loop_closures"]["rejected"].get<int>();
-          wrong += run["loop_closures"]["false"].get<int>();
-          ++n;
-        }
+        const RunSummary r = SummariseRuns(study["runs"], track, estimator, faults);
         std::printf("%-8s %-14s %-10s %12.3f %12.3f %9.1f %5d/%-2d %9d/%d/%d\n", track.c_str(), faults.c_str(),
-                    estimator.c_str(), odom / n, est / n, diff / n, better, n, accepted, rejected, wrong);
+                    estimator.c_str(), r.mean_odom_rmse_m, r.mean_est_rmse_m, r.mean_difference_pct,
+                    r.better_than_odometry, r.runs, r.accepted, r.rejected, r.false_accepted);
       }
     }
   }

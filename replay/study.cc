@@ -261,22 +261,10 @@ void EstimatorTable(std::ostringstream& md, const StudyPlan& plan, const nlohman
         "than odometry | loop closures accepted / rejected / false |\n|---|---|---|---|---|---|---|\n";
   for (const std::string& t : plan.tracks) {
     for (const std::string& e : plan.estimators) {
-      std::vector<double> odom, est, diff;
-      int better = 0, cells = 0, accepted = 0, rejected = 0, wrong = 0;
-      for (const nlohmann::json& run : runs) {
-        if (run["track"] != t || run["estimator"] != e) continue;
-        odom.push_back(run["odom_rmse_m"]);
-        est.push_back(run["est_rmse_m"]);
-        diff.push_back(run["difference_pct"]);
-        ++cells;
-        if (run["est_rmse_m"].get<double>() < run["odom_rmse_m"].get<double>()) ++better;
-        accepted += run["loop_closures"]["accepted"].get<int>();
-        rejected += run["loop_closures"]["rejected"].get<int>();
-        wrong += run["loop_closures"]["false"].get<int>();
-      }
-      md << "| " << t << " | " << e << " | " << Fixed(Mean(odom), 3) << " | " << Fixed(Mean(est), 3) << " | "
-         << Pct(Mean(diff)) << " | " << better << " of " << cells << " | " << accepted << " / " << rejected << " / "
-         << wrong << " |\n";
+      const RunSummary r = SummariseRuns(runs, t, e);
+      md << "| " << t << " | " << e << " | " << Fixed(r.mean_odom_rmse_m, 3) << " | " << Fixed(r.mean_est_rmse_m, 3)
+         << " | " << Pct(r.mean_difference_pct) << " | " << r.better_than_odometry << " of " << r.runs << " | "
+         << r.accepted << " / " << r.rejected << " / " << r.false_accepted << " |\n";
     }
   }
 }
@@ -635,6 +623,27 @@ StudyPlan PlanStudy(const StudyOptions& options) {
     plan.fault_cases.push_back({"array " + std::to_string(kFaultStudyLostArray) + " lost", array_lost});
   }
   return plan;
+}
+
+RunSummary SummariseRuns(const nlohmann::json& runs, const std::string& track, const std::string& estimator,
+                         const std::optional<std::string>& faults) {
+  RunSummary r;
+  std::vector<double> odom, est, diff;
+  for (const nlohmann::json& run : runs) {
+    if (run["track"] != track || run["estimator"] != estimator || (faults && run["faults"] != *faults)) continue;
+    odom.push_back(run["odom_rmse_m"]);
+    est.push_back(run["est_rmse_m"]);
+    diff.push_back(run["difference_pct"]);
+    ++r.runs;
+    if (run["est_rmse_m"].get<double>() < run["odom_rmse_m"].get<double>()) ++r.better_than_odometry;
+    r.accepted += run["loop_closures"]["accepted"].get<int>();
+    r.rejected += run["loop_closures"]["rejected"].get<int>();
+    r.false_accepted += run["loop_closures"]["false"].get<int>();
+  }
+  r.mean_odom_rmse_m = Mean(odom);
+  r.mean_est_rmse_m = Mean(est);
+  r.mean_difference_pct = Mean(diff);
+  return r;
 }
 
 std::vector<RankedConfiguration> RankConfigurations(const StudyPlan& plan, const nlohmann::json& runs,

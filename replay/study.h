@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -106,6 +107,20 @@ struct RankedConfiguration {
 };
 std::vector<RankedConfiguration> RankConfigurations(const StudyPlan& plan, const nlohmann::json& runs,
                                                     const std::string& estimator, const std::string& field);
+
+// Means over the study.json runs of one track and estimator (and fault case,
+// when given): final-loop RMSE of odometry and estimate, difference, how many
+// runs beat odometry, and their loop closures.
+struct RunSummary {
+  int runs = 0;
+  int better_than_odometry = 0;
+  double mean_odom_rmse_m = 0.0;
+  double mean_est_rmse_m = 0.0;
+  double mean_difference_pct = 0.0;
+  int accepted = 0, rejected = 0, false_accepted = 0;
+};
+RunSummary SummariseRuns(const nlohmann::json& runs, const std::string& track, const std::string& estimator,
+                         const std::optional<std::string>& faults = std::nullopt);
 
 // Replays every cell of the plan (the datasets must be recorded, one path per
 // key), writes study.json and report.md, and returns study.json's content.

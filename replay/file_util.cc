@@ -33,6 +33,14 @@ std::string Sha256OfFile(const std::string& path) {
   return hex.str();
 }
 
+std::string ReadFileToString(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read '" + path + "': " + std::strerror(errno));
+  std::ostringstream content;
+  content << in.rdbuf();
+  return content.str();
+}
+
 void WriteFileAtomically(const std::string& path, const std::string& contents) {
   const std::string temp = path + ".partial-" + std::to_string(::getpid());
   {

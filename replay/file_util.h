@@ -9,6 +9,9 @@ namespace wb {
 // Lower-case hex SHA-256 of a file's bytes. Throws std::runtime_error if unreadable.
 std::string Sha256OfFile(const std::string& path);
 
+// A whole file's bytes. Throws std::runtime_error naming the path if unreadable.
+std::string ReadFileToString(const std::string& path);
+
 // Writes `contents` to `<path>.partial-<pid>`, then renames it onto `path`, so a
 // reader never sees a half-written file. Throws std::runtime_error naming the path.
 void WriteFileAtomically(const std::string& path, const std::string& contents);

@@ -7,20 +7,13 @@
 #include <nlohmann/json.hpp>
 
 #include "golden/png_io.h"
+#include "replay/file_util.h"
 #include "replay/replay_run.h"
 #include "replay/trajectory.h"
 
 namespace wb {
 
 namespace {
-
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read '" + path + "'");
-  std::ostringstream content;
-  content << in.rdbuf();
-  return content.str();
-}
 
 SnapshotScene::Path PathOf(const std::string& label, const std::array<uint8_t, 3>& rgb, const Trajectory& poses) {
   SnapshotScene::Path path;
@@ -42,7 +35,7 @@ SnapshotScene LoadRunScene(const std::string& run_dir) {
   }
   nlohmann::json result;
   try {
-    result = nlohmann::json::parse(ReadFile(result_path));
+    result = nlohmann::json::parse(ReadFileToString(result_path));
     const nlohmann::json& dataset = result.at("dataset");
     std::ostringstream title;
     title.setf(std::ios::fixed);
@@ -54,7 +47,7 @@ SnapshotScene LoadRunScene(const std::string& run_dir) {
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error("'" + result_path + "' is not a replay result: " + e.what());
   }
-  scene.map_points_m = DecodePcd(ReadFile(run_dir + "/map.pcd"), run_dir + "/map.pcd");
+  scene.map_points_m = DecodePcd(ReadFileToString(run_dir + "/map.pcd"), run_dir + "/map.pcd");
   scene.paths.push_back(PathOf("ground truth", kGroundTruthRgb, ReadTum(run_dir + "/groundtruth.tum")));
   scene.paths.push_back(PathOf("odometry", kOdometryRgb, ReadTum(run_dir + "/odom.tum")));
   scene.paths.push_back(

@@ -16,7 +16,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -64,14 +63,6 @@ Trajectory Subsample(const Trajectory& full) {
   return out;
 }
 
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read golden file '" + path + "'");
-  std::ostringstream content;
-  content << in.rdbuf();
-  return content.str();
-}
-
 Actual Regenerate(const std::string& dataset, const std::string& config, const std::string& estimator,
                   const std::string& out_dir) {
   ReplayOptions options;
@@ -100,7 +91,7 @@ Actual Regenerate(const std::string& dataset, const std::string& config, const s
 Golden LoadGolden(const std::string& dir) {
   Golden golden;
   golden.trajectory = ReadTum(dir + "/trajectory.tum");
-  const nlohmann::json metrics = nlohmann::json::parse(ReadFile(dir + "/metrics.json"));
+  const nlohmann::json metrics = nlohmann::json::parse(ReadFileToString(dir + "/metrics.json"));
   golden.est_rmse_m = metrics.at("est_rmse_m");
   golden.snapshot = ReadPng(dir + "/snapshot.png");
   return golden;

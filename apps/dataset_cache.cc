@@ -26,6 +26,7 @@ SimulationOptions OptionsFor(const DatasetKey& key) {
   options.track.name = key.track;
   options.track.loops = key.loops;
   options.seed = key.seed;
+  options.mast_faults = ParseSensorFaultPlan(key.mast_faults, 0);
   return options;
 }
 

@@ -12,11 +12,6 @@ namespace wb {
 
 namespace {
 
-// Random faults start after the 2 s standstill at the start of every track
-// (zeroing) and within the first minute, so that every track sees them.
-constexpr double kRandomFaultEarliest_s = 2.5;
-constexpr double kRandomFaultLatest_s = 60.0;
-
 struct ReplayArgs {
   std::string dataset;
   std::string estimator_parameters;

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <vector>
 
 #include "apps/commands.h"
 #include "apps/simulation_dataset.h"
@@ -22,12 +23,24 @@ struct SimulateArgs {
   SimulationOptions options;
   std::string output;
   std::string readout = "12bit";
+  std::string mast_faults;
+  int random_mast_faults = 0;
+  uint64_t mast_fault_seed = 1;
   bool quiet = false;
 };
 
 void RunSimulate(SimulateArgs& args) {
   SimulationOptions& options = args.options;
   options.hall.fast_8bit_readout = args.readout == "8bit";
+  options.mast_faults = ParseSensorFaultPlan(args.mast_faults, args.mast_fault_seed);
+  if (args.random_mast_faults > 0) {
+    std::vector<int> every_whisker(kNumWhiskers);
+    for (int w = 0; w < kNumWhiskers; ++w) every_whisker[static_cast<size_t>(w)] = w;
+    const SensorFaultPlan random =
+        MakeRandomSensorFaultPlan(args.mast_fault_seed, args.random_mast_faults, every_whisker, kRandomFaultEarliest_s,
+                                  kRandomFaultLatest_s, {SensorFaultKind::kBrokenMast, SensorFaultKind::kStuckMast});
+    options.mast_faults.faults.insert(options.mast_faults.faults.end(), random.faults.begin(), random.faults.end());
+  }
   ValidateSimulationOptions(options);  // bad track, loops or rates fail before any work
 
   // An unwritable path fails here, before simulating.
@@ -56,6 +69,9 @@ void RunSimulate(SimulateArgs& args) {
               options.sensor_rate_hz, static_cast<long long>(stats.physics_ticks));
   std::printf("simulated    %.1f s in %.1f s wall (%.1fx real time)\n", stats.simulated_s, wall_s,
               stats.simulated_s / wall_s);
+  if (!options.mast_faults.faults.empty()) {
+    std::printf("mast faults  %s\n", SensorFaultPlanSpec(options.mast_faults).c_str());
+  }
   std::printf("tracking     max %.3f m from the reference track\n", stats.max_track_error_m);
   std::printf("odometry     RMSE at the end of each loop:");
   for (double rmse : stats.odom_rmse_at_loop_end_m) std::printf(" %.3f", rmse);
@@ -89,6 +105,14 @@ void AddSimulateCommand(CLI::App& app) {
                   "Stop after this many simulated seconds (0 = the whole track)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  cmd->add_option("--mast-faults", args->mast_faults,
+                  "Mechanical mast faults to simulate: kind:whisker@start_s,... with kind broken (the spring is "
+                  "gone: the mast hangs loose) or stuck (the hinge is seized); recorded in the dataset");
+  cmd->add_option("--random-mast-faults", args->random_mast_faults,
+                  "Also simulate this many mast faults on distinct whiskers, broken and stuck in turn, starting at "
+                  "seeded times between 2.5 and 60 s")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--mast-fault-seed", args->mast_fault_seed, "Seed of the random mast faults")->capture_default_str();
   cmd->add_flag("-q,--quiet", args->quiet, "No progress output");
   cmd->callback([args] { RunSimulate(*args); });
 }

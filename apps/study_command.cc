@@ -48,10 +48,10 @@ void RunStudyCommand(StudyArgs& args) {
   std::printf("%-8s %-14s %-10s %12s %12s %9s %8s %19s\n", "track", "faults", "estimator", "odom_rmse_m",
               "est_rmse_m", "diff_pct", "better", "loops acc/rej/false");
   for (const std::string& track : plan.tracks) {
-    for (const auto& [faults, fault_plan] : plan.fault_cases) {
+    for (const FaultCase& fault_case : plan.fault_cases) {
       for (const std::string& estimator : plan.estimators) {
-        const RunSummary r = SummariseRuns(study["runs"], track, estimator, faults);
-        std::printf("%-8s %-14s %-10s %12.3f %12.3f %9.1f %5d/%-2d %9d/%d/%d\n", track.c_str(), faults.c_str(),
+        const RunSummary r = SummariseRuns(study["runs"], track, estimator, fault_case.name);
+        std::printf("%-8s %-14s %-10s %12.3f %12.3f %9.1f %5d/%-2d %9d/%d/%d\n", track.c_str(), fault_case.name.c_str(),
                     estimator.c_str(), r.mean_odom_rmse_m, r.mean_est_rmse_m, r.mean_difference_pct,
                     r.better_than_odometry, r.runs, r.accepted, r.rejected, r.false_accepted);
       }

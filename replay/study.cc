@@ -55,10 +55,9 @@ std::string RunFolder(const Cell& c) {
 
 // The fault study's cases (docs/reliability.md): random whisker faults among
 // the enabled whiskers, starting in the first minute, and a lost array.
-constexpr double kFaultsEarliest_s = 2.5;
-constexpr double kFaultsLatest_s = 60.0;
 constexpr int kFaultStudyLostArray = 3;  // a bottom array of S2
 constexpr double kFaultStudyArrayLost_s = 10.0;
+constexpr int kFaultStudyMasts = 8;
 
 std::string Fixed(double value, int digits) {
   std::ostringstream out;
@@ -256,12 +255,15 @@ void SideWhiskerTable(std::ostringstream& md, const StudyPlan& plan, const std::
 
 // Every estimator on every track: mean final-loop RMSE over configurations and
 // seeds, and in how many cells it beats odometry.
+// In the fault study, of the healthy case only (the fault table has the others).
 void EstimatorTable(std::ostringstream& md, const StudyPlan& plan, const nlohmann::json& runs) {
+  const std::optional<std::string> faults =
+      plan.phase == StudyPhase::kFaults ? std::optional<std::string>("none") : std::nullopt;
   md << "| track | estimator | mean odometry RMSE [m] | mean estimate RMSE [m] | mean difference [%] | cells better "
         "than odometry | loop closures accepted / rejected / false |\n|---|---|---|---|---|---|---|\n";
   for (const std::string& t : plan.tracks) {
     for (const std::string& e : plan.estimators) {
-      const RunSummary r = SummariseRuns(runs, t, e);
+      const RunSummary r = SummariseRuns(runs, t, e, faults);
       md << "| " << t << " | " << e << " | " << Fixed(r.mean_odom_rmse_m, 3) << " | " << Fixed(r.mean_est_rmse_m, 3)
          << " | " << Pct(r.mean_difference_pct) << " | " << r.better_than_odometry << " of " << r.runs << " | "
          << r.accepted << " / " << r.rejected << " / " << r.false_accepted << " |\n";
@@ -421,16 +423,25 @@ void PicturesMarkdown(std::ostringstream& md, const StudyPlan& plan, const nlohm
 // The fault study: per track and fault case, every estimator's final-loop
 // RMSE against odometry and how many whiskers the monitor declared faulty.
 void FaultTable(std::ostringstream& md, const StudyPlan& plan, const nlohmann::json& runs) {
-  md << "Faults start at seeded times in the first minute (kinds cycle frozen, zero, saturated, drift); the "
-        "array is lost at 10 s. The monitor excludes what it finds (docs/reliability.md).\n\n";
+  md << "Faults start at seeded times in the first minute: unit faults (kinds cycle frozen, zero, saturated, "
+        "drift) are injected at replay, the array is lost at 10 s, and the masts (broken and stuck in turn) are "
+        "simulated into a recording of their own, so their odometry differs from the healthy run's. The monitor "
+        "excludes what it finds; a broken or stuck mast reads plausibly and is not found (docs/reliability.md).\n\n";
+  for (const FaultCase& fault_case : plan.fault_cases) {
+    if (!fault_case.mast_faults.empty()) md << "- " << fault_case.name << ": `" << fault_case.mast_faults << "`\n";
+    if (!fault_case.replay_faults.empty()) {
+      md << "- " << fault_case.name << ": `" << SensorFaultPlanSpec(fault_case.replay_faults) << "`\n";
+    }
+  }
+  md << "\n";
   md << "| track | faults | estimator | odometry RMSE [m] | estimate RMSE [m] | difference [%] | whiskers declared "
         "faulty |\n|---|---|---|---|---|---|---|\n";
   for (const std::string& t : plan.tracks) {
-    for (const auto& [name, fault_plan] : plan.fault_cases) {
+    for (const FaultCase& fault_case : plan.fault_cases) {
       for (const std::string& e : plan.estimators) {
         for (const nlohmann::json& run : runs) {
-          if (run["track"] != t || run["faults"] != name || run["estimator"] != e) continue;
-          md << "| " << t << " | " << name << " | " << e << " | " << Fixed(run["odom_rmse_m"], 3) << " | "
+          if (run["track"] != t || run["faults"] != fault_case.name || run["estimator"] != e) continue;
+          md << "| " << t << " | " << fault_case.name << " | " << e << " | " << Fixed(run["odom_rmse_m"], 3) << " | "
              << Fixed(run["est_rmse_m"], 3) << " | " << Pct(run["difference_pct"]) << " | "
              << run["whiskers_declared_faulty"].get<int>() << " |\n";
         }
@@ -464,7 +475,7 @@ std::string ReportMarkdown(const StudyPlan& plan, const nlohmann::json& study, b
     md << "| `" << d["file"].get<std::string>() << "` | " << d["track"].get<std::string>() << " | "
        << d["seed"].get<uint64_t>() << " | `" << d["sha256"].get<std::string>().substr(0, 16) << "...` |\n";
   }
-  md << "\n## Estimators on each track\n\n";
+  md << "\n## Estimators on each track" << (plan.phase == StudyPhase::kFaults ? " (no faults)" : "") << "\n\n";
   EstimatorTable(md, plan, runs);
   if (plan.ranking_estimator == "odometry") {
     md << "\nOnly odometry ran, so every difference is 0 % by definition and the ranking below is the "
@@ -526,11 +537,26 @@ std::string StudyPhaseName(StudyPhase phase) {
 }
 
 bool DatasetKey::operator<(const DatasetKey& other) const {
-  return std::tie(track, loops, seed) < std::tie(other.track, other.loops, other.seed);
+  return std::tie(track, loops, seed, mast_faults) < std::tie(other.track, other.loops, other.seed, other.mast_faults);
 }
 
 std::string DatasetFileName(const DatasetKey& key) {
-  return key.track + "_" + std::to_string(key.loops) + "loops_seed" + std::to_string(key.seed) + ".mcap";
+  std::string name = key.track + "_" + std::to_string(key.loops) + "loops_seed" + std::to_string(key.seed);
+  if (!key.mast_faults.empty()) {
+    name += "_masts_";
+    for (char ch : key.mast_faults) {
+      if (ch == ':') {
+        name += '-';
+      } else if (ch == '@') {
+        name += "at";
+      } else if (ch == ',') {
+        name += '_';
+      } else {
+        name += ch;
+      }
+    }
+  }
+  return name + ".mcap";
 }
 
 StudyPlan PlanStudy(const StudyOptions& options) {
@@ -602,9 +628,9 @@ StudyPlan PlanStudy(const StudyOptions& options) {
   if (options.jobs < 1) throw std::invalid_argument("jobs must be at least 1");
   for (int i = 0; i < seeds; ++i) plan.seeds.push_back(options.seed + static_cast<uint64_t>(i));
   for (const std::string& t : plan.tracks) {
-    for (uint64_t s : plan.seeds) plan.datasets.push_back({t, plan.loops, s});
+    for (uint64_t s : plan.seeds) plan.datasets.push_back({t, plan.loops, s, ""});
   }
-  plan.fault_cases.push_back({"none", SensorFaultPlan{}});
+  plan.fault_cases.push_back({"none", SensorFaultPlan{}, ""});
   if (options.phase == StudyPhase::kFaults) {
     if (plan.configurations.size() != 1) throw std::invalid_argument("the fault study runs one configuration");
     std::vector<int> enabled;
@@ -615,12 +641,23 @@ StudyPlan PlanStudy(const StudyOptions& options) {
     for (int count : {4, 8, 16}) {
       if (static_cast<size_t>(count) > enabled.size()) continue;
       plan.fault_cases.push_back({std::to_string(count) + " whiskers",
-                                  MakeRandomSensorFaultPlan(options.seed, count, enabled, kFaultsEarliest_s,
-                                                            kFaultsLatest_s)});
+                                  MakeRandomSensorFaultPlan(options.seed, count, enabled, kRandomFaultEarliest_s,
+                                                            kRandomFaultLatest_s),
+                                  ""});
     }
     SensorFaultPlan array_lost;
     array_lost.faults.push_back({SensorFaultKind::kArrayLost, kFaultStudyLostArray, kFaultStudyArrayLost_s});
-    plan.fault_cases.push_back({"array " + std::to_string(kFaultStudyLostArray) + " lost", array_lost});
+    plan.fault_cases.push_back({"array " + std::to_string(kFaultStudyLostArray) + " lost", array_lost, ""});
+    if (enabled.size() >= static_cast<size_t>(kFaultStudyMasts)) {
+      const SensorFaultPlan masts =
+          MakeRandomSensorFaultPlan(options.seed, kFaultStudyMasts, enabled, kRandomFaultEarliest_s,
+                                    kRandomFaultLatest_s, {SensorFaultKind::kBrokenMast, SensorFaultKind::kStuckMast});
+      plan.fault_cases.push_back({std::to_string(kFaultStudyMasts) + " masts", SensorFaultPlan{},
+                                  SensorFaultPlanSpec(masts)});
+      for (const std::string& t : plan.tracks) {
+        for (uint64_t s : plan.seeds) plan.datasets.push_back({t, plan.loops, s, plan.fault_cases.back().mast_faults});
+      }
+    }
   }
   return plan;
 }
@@ -699,7 +736,7 @@ nlohmann::json RunStudy(const StudyOptions& options, const StudyPlan& plan,
     for (uint64_t s : plan.seeds) {
       for (const std::string& c : plan.configurations) {
         for (size_t f = 0; f < plan.fault_cases.size(); ++f) {
-          for (const std::string& e : plan.estimators) cells.push_back({t, s, c, e, f, plan.fault_cases[f].first});
+          for (const std::string& e : plan.estimators) cells.push_back({t, s, c, e, f, plan.fault_cases[f].name});
         }
       }
     }
@@ -725,8 +762,9 @@ nlohmann::json RunStudy(const StudyOptions& options, const StudyPlan& plan,
         replay.configuration = cell.configuration;
         replay.estimator = cell.estimator;
         if (cell.estimator == "odometry") replay.estimator_parameters = nlohmann::json::object();
-        replay.faults = plan.fault_cases[cell.fault_case].second;
-        const DatasetKey key{cell.track, plan.loops, cell.seed};
+        const FaultCase& fault_case = plan.fault_cases[cell.fault_case];
+        replay.faults = fault_case.replay_faults;
+        const DatasetKey key{cell.track, plan.loops, cell.seed, fault_case.mast_faults};
         const std::string run_dir = phase_dir + "/" + RunFolder(cell);
         const nlohmann::json cell_key = CellKey(replay, dataset_sha256.at(key));
         bool cached = false;
@@ -770,13 +808,14 @@ nlohmann::json RunStudy(const StudyOptions& options, const StudyPlan& plan,
   study["ranking_estimator"] = plan.ranking_estimator;
   study["estimator_parameters"] = options.replay.estimator_parameters;
   study["fault_cases"] = nlohmann::json::array();
-  for (const auto& [name, fault_plan] : plan.fault_cases) study["fault_cases"].push_back(name);
+  for (const FaultCase& fault_case : plan.fault_cases) study["fault_cases"].push_back(fault_case.name);
   study["datasets"] = nlohmann::json::array();
   for (const DatasetKey& key : plan.datasets) {
     study["datasets"].push_back({{"file", DatasetFileName(key)},
                                  {"track", key.track},
                                  {"loops", key.loops},
                                  {"seed", key.seed},
+                                 {"mast_faults", key.mast_faults},
                                  {"sha256", dataset_sha256.at(key)}});
   }
   study["runs"] = results;

@@ -8,7 +8,8 @@
 //   phase 1:  16 configurations x 4 tracks x 3 loops       (Appendices 2-13, Tables 2-3)
 //   phase 2:  the best 4 x 4 tracks x 5 seeds, 3 loops    (Appendices 16-21)
 //   final:    the best configuration x 5 loops, 4 tracks  (Table 4) and the random track (Table 6)
-//   faults:   S2 x 4 tracks x 3 loops with 0, 4, 8 and 16 faulty whiskers and a lost array (ours)
+//   faults:   S2 x 4 tracks x 3 loops with 0, 4, 8 and 16 faulty whiskers, a lost array and
+//             8 broken or stuck masts (ours)
 //
 // Outputs under <output_dir>/<phase>/: study.json (one record per run, for
 // other tools; identical bytes whatever the number of jobs), report.md,
@@ -61,10 +62,21 @@ struct DatasetKey {
   std::string track;
   int loops = 0;
   uint64_t seed = 0;
+  // Broken and stuck masts to simulate (SensorFaultPlanSpec); "" = a healthy robot.
+  std::string mast_faults;
   bool operator<(const DatasetKey& other) const;
 };
-// "<track>_<loops>loops_seed<seed>.mcap"
+// "<track>_<loops>loops_seed<seed>.mcap", with "_masts_<faults>" before the
+// extension when masts are faulty (e.g. "_masts_broken-12at30.5_stuck-40at10")
 std::string DatasetFileName(const DatasetKey& key);
+
+// One case of the fault study: unit faults injected at replay and/or
+// mechanical faults simulated into the recording.
+struct FaultCase {
+  std::string name;             // "none", "4 whiskers", ..., in study.json's "faults"
+  SensorFaultPlan replay_faults;
+  std::string mast_faults;      // DatasetKey::mast_faults of the recording it replays
+};
 
 // The grid with every default resolved.
 struct StudyPlan {
@@ -77,14 +89,16 @@ struct StudyPlan {
   int loops = 0;
   // The estimator that ranks configurations: core if it runs, else thesis, else the last one.
   std::string ranking_estimator;
-  std::vector<DatasetKey> datasets;  // one per (track, seed), in run order
-  // Fault cases, each a plan applied at replay ("none" only, outside the fault study).
-  std::vector<std::pair<std::string, SensorFaultPlan>> fault_cases;
+  std::vector<DatasetKey> datasets;  // one per (track, seed, mast faults), in run order
+  // Fault cases ("none" only, outside the fault study).
+  std::vector<FaultCase> fault_cases;
 };
 
 // Fault study: S2, the four tracks, 3 loops, cases "none", "4 whiskers",
 // "8 whiskers", "16 whiskers" (MakeRandomSensorFaultPlan over the enabled
-// whiskers, seeded by the dataset seed) and "array 3 lost" (at 10 s).
+// whiskers, seeded by the dataset seed), "array 3 lost" (at 10 s) and
+// "8 masts" (4 broken, 4 stuck among the enabled whiskers, simulated: one more
+// recording per track).
 // Defaults: tracks line, u_shape, circle, eight (final: also random);
 // configurations: phase 1 all 16; phase 2 the top 4 by average place in
 // <output_dir>/phase1/study.json when it exists, else the thesis's (S1, S2,

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -35,7 +37,10 @@ Rm3Robot::Rm3Robot(World& world, const Rm3Options& options, const Eigen::Isometr
     masts_[static_cast<size_t>(w)] = std::make_unique<WhiskerMast>(world, chassis_, T_body_whisker,
                                                                    mounts_[static_cast<size_t>(w)], options.mast, w);
   }
-  world.AddPreSolveHook([this](btDiscreteDynamicsWorld& w, double dt_s) { ApplyScrewForces(w, dt_s); });
+  world.AddPreSolveHook([this](btDiscreteDynamicsWorld& w, double dt_s) {
+    ApplyScrewForces(w, dt_s);
+    for (auto& mast : masts_) mast->SlideSeizedAnchor();
+  });
 }
 
 void Rm3Robot::UpdateMotors(double dt_s) {
@@ -124,9 +129,24 @@ void Rm3Robot::UpdateWhiskerActivity(World& world) {
     const bool could_touch = mast->CouldTouch(world.bullet());
     if (!mast->active() && could_touch) {
       mast->SetActive(world, true);
-    } else if (mast->active() && !could_touch && mast->IsSettled()) {
+    } else if (mast->active() && !mast->faulty() && !could_touch && mast->IsSettled()) {
       mast->SetActive(world, false);
     }
+  }
+}
+
+void Rm3Robot::ApplyMastFault(World& world, int whisker, SensorFaultKind kind) {
+  if (whisker < 0 || whisker >= kNumWhiskers) {
+    throw std::invalid_argument("mast fault on whisker " + std::to_string(whisker) + ": expected 0.." +
+                                std::to_string(kNumWhiskers - 1));
+  }
+  WhiskerMast& mast = *masts_[static_cast<size_t>(whisker)];
+  switch (kind) {
+    case SensorFaultKind::kBrokenMast: mast.Break(world); return;
+    case SensorFaultKind::kStuckMast: mast.Seize(world); return;
+    default:
+      throw std::invalid_argument("'" + SensorFaultKindName(kind) +
+                                  "' is a fault of the Hall unit, not of the mast: inject it at replay (--faults)");
   }
 }
 

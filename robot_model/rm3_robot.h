@@ -25,6 +25,7 @@
 #include "physics/world.h"
 #include "robot_model/kinematics.h"
 #include "robot_model/sim_frame.h"
+#include "whisker_model/sensor_faults.h"
 #include "whisker_model/whisker_mast.h"
 
 namespace wb {
@@ -96,6 +97,9 @@ class Rm3Robot {
   // Wakes masts that something could touch, lets settled free ones rest
   // (whisker_mast.h); call once per sensor frame.
   void UpdateWhiskerActivity(World& world);
+  // A broken or stuck mast from now on (sensor_faults.h, mechanical kinds only);
+  // throws std::invalid_argument for any other kind.
+  void ApplyMastFault(World& world, int whisker, SensorFaultKind kind);
   int NumActiveWhiskers() const;
 
  private:

@@ -40,6 +40,16 @@ void ValidateSimulationOptions(const SimulationOptions& options) {
   if (options.max_duration_s < 0.0) throw std::invalid_argument("max duration must not be negative");
   if (!options.hall.IsValid(&error)) throw std::invalid_argument("hall sensor options: " + error);
   MakeTrack(options.track);  // throws for an unknown track or loops < 1
+  if (options.mast_faults.dropped_frame_fraction != 0.0) {
+    throw std::invalid_argument("mast faults: dropped frames are a replay fault (--faults), not a mast fault");
+  }
+  for (const SensorFault& f : options.mast_faults.faults) {
+    if (!IsMechanical(f.kind)) {
+      throw std::invalid_argument("mast faults: '" + SensorFaultKindName(f.kind) +
+                                  "' is a fault of the Hall unit; expected broken or stuck (unit faults are injected "
+                                  "at replay with --faults)");
+    }
+  }
 }
 
 SimulationStats Simulate(const SimulationOptions& options, const std::function<void(const SimFrame&)>& on_frame,
@@ -68,9 +78,17 @@ SimulationStats Simulate(const SimulationOptions& options, const std::function<v
   double odom_squared_error_sum = 0.0;
   int current_loop = 0;
   int64_t last_progress_s = -1;
+  std::vector<bool> mast_fault_applied(options.mast_faults.faults.size(), false);
 
   for (int64_t frame_index = 0; frame_index < num_frames; ++frame_index) {
     const double t_s = world.time_s();
+    for (size_t i = 0; i < options.mast_faults.faults.size(); ++i) {
+      const SensorFault& fault = options.mast_faults.faults[i];
+      if (!mast_fault_applied[i] && t_s >= fault.start_s) {
+        robot.ApplyMastFault(world, fault.target, fault.kind);
+        mast_fault_applied[i] = true;
+      }
+    }
     // Sense.
     robot.UpdateWhiskerActivity(world);
     SimFrame frame;
@@ -168,6 +186,8 @@ nlohmann::json SimulationOptionsToJson(const SimulationOptions& o) {
                    {"gyro_noise_density_radps_sqrt_hz", o.odometry.gyro_noise_density_radps_sqrt_hz},
                    {"gyro_random_walk_radps2_sqrt_hz", o.odometry.gyro_random_walk_radps2_sqrt_hz},
                    {"gyro_turn_on_bias_radps", o.odometry.gyro_turn_on_bias_radps}};
+  // Only when there are any, so a healthy recording's parameters (and bytes) stay as they were.
+  if (!o.mast_faults.faults.empty()) j["mast_faults"] = SensorFaultPlanSpec(o.mast_faults);
   return j;
 }
 

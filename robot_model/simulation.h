@@ -16,6 +16,7 @@
 #include "robot_model/rm3_robot.h"
 #include "robot_model/tracks.h"
 #include "whisker_model/hall_sensor.h"
+#include "whisker_model/sensor_faults.h"
 
 namespace wb {
 
@@ -32,6 +33,9 @@ struct SimulationOptions {
   OdometryNoiseOptions odometry;
   HallUnitGeometry hall_geometry;
   HallSensorOptions hall;
+  // Broken and stuck masts (mechanical kinds of sensor_faults.h only), each
+  // from its start time on; recorded in the dataset's parameters.
+  SensorFaultPlan mast_faults;
   // Stop after this much simulated time (0 = run the whole track); for smoke
   // tests and quick looks.
   double max_duration_s = 0.0;

@@ -17,11 +17,12 @@ constexpr double kLooseMagnetGain = 10.0;
 
 SensorFaultKind ParseKind(const std::string& name, const std::string& item) {
   for (SensorFaultKind k : {SensorFaultKind::kFrozen, SensorFaultKind::kZero, SensorFaultKind::kSaturated,
-                            SensorFaultKind::kDrift, SensorFaultKind::kArrayLost}) {
+                            SensorFaultKind::kDrift, SensorFaultKind::kArrayLost, SensorFaultKind::kBrokenMast,
+                            SensorFaultKind::kStuckMast}) {
     if (SensorFaultKindName(k) == name) return k;
   }
-  throw std::invalid_argument("fault '" + item +
-                              "': unknown kind '" + name + "'; expected frozen, zero, saturated, drift, array or dropped");
+  throw std::invalid_argument("fault '" + item + "': unknown kind '" + name +
+                              "'; expected frozen, zero, saturated, drift, array, broken, stuck or dropped");
 }
 
 double ParseNumber(const std::string& text, const std::string& item, const char* what) {
@@ -46,8 +47,25 @@ std::string SensorFaultKindName(SensorFaultKind kind) {
     case SensorFaultKind::kSaturated: return "saturated";
     case SensorFaultKind::kDrift: return "drift";
     case SensorFaultKind::kArrayLost: return "array";
+    case SensorFaultKind::kBrokenMast: return "broken";
+    case SensorFaultKind::kStuckMast: return "stuck";
   }
   throw std::logic_error("unknown sensor fault kind");
+}
+
+bool IsMechanical(SensorFaultKind kind) {
+  return kind == SensorFaultKind::kBrokenMast || kind == SensorFaultKind::kStuckMast;
+}
+
+std::string SensorFaultPlanSpec(const SensorFaultPlan& plan) {
+  std::ostringstream spec;
+  const char* separator = "";
+  for (const SensorFault& f : plan.faults) {
+    spec << separator << SensorFaultKindName(f.kind) << ':' << f.target << '@' << std::lround(f.start_s * 1000.0) / 1000.0;
+    separator = ",";
+  }
+  if (plan.dropped_frame_fraction > 0.0) spec << separator << "dropped:" << plan.dropped_frame_fraction;
+  return spec.str();
 }
 
 SensorFaultPlan ParseSensorFaultPlan(const std::string& spec, uint64_t seed) {
@@ -87,7 +105,9 @@ SensorFaultPlan ParseSensorFaultPlan(const std::string& spec, uint64_t seed) {
 }
 
 SensorFaultPlan MakeRandomSensorFaultPlan(uint64_t seed, int count, const std::vector<int>& candidates,
-                                          double earliest_s, double latest_s) {
+                                          double earliest_s, double latest_s,
+                                          const std::vector<SensorFaultKind>& kinds) {
+  if (kinds.empty()) throw std::invalid_argument("a random fault plan needs at least one fault kind");
   if (count < 0 || static_cast<size_t>(count) > candidates.size()) {
     throw std::invalid_argument("cannot make " + std::to_string(count) + " whisker faults among " +
                                 std::to_string(candidates.size()) + " whiskers");
@@ -96,14 +116,12 @@ SensorFaultPlan MakeRandomSensorFaultPlan(uint64_t seed, int count, const std::v
   std::vector<int> pool = candidates;
   SensorFaultPlan plan;
   plan.seed = seed;
-  const SensorFaultKind kinds[] = {SensorFaultKind::kFrozen, SensorFaultKind::kZero, SensorFaultKind::kSaturated,
-                                   SensorFaultKind::kDrift};
   for (int i = 0; i < count; ++i) {
     // Partial Fisher-Yates: distinct whiskers, independent of any std distribution.
     const size_t pick = i + static_cast<size_t>(random.NextU64() % (pool.size() - i));
     std::swap(pool[i], pool[pick]);
     SensorFault fault;
-    fault.kind = kinds[i % 4];
+    fault.kind = kinds[static_cast<size_t>(i) % kinds.size()];
     fault.target = pool[i];
     fault.start_s = random.Uniform(earliest_s, latest_s);
     plan.faults.push_back(fault);
@@ -115,7 +133,15 @@ SensorFaultInjector::SensorFaultInjector(SensorFaultPlan plan, int clip_lsb)
     : plan_(std::move(plan)),
       clip_lsb_(clip_lsb),
       started_(plan_.faults.size(), false),
-      frozen_lsb_(plan_.faults.size()) {}
+      frozen_lsb_(plan_.faults.size()) {
+  for (const SensorFault& f : plan_.faults) {
+    if (IsMechanical(f.kind)) {
+      throw std::invalid_argument("fault '" + SensorFaultKindName(f.kind) + ":" + std::to_string(f.target) +
+                                  "' is a mechanical mast fault: record it with `whiskerbench simulate --mast-faults`, "
+                                  "it cannot be injected into readings");
+    }
+  }
+}
 
 bool SensorFaultInjector::Apply(int64_t stamp_ns, std::array<std::array<int16_t, 3>, kNumWhiskers>* readings_lsb) {
   const double t_s = static_cast<double>(stamp_ns) * 1e-9;
@@ -142,7 +168,9 @@ bool SensorFaultInjector::Apply(int64_t stamp_ns, std::array<std::array<int16_t,
         for (int16_t& axis : r) axis = Clip(gain * axis, clip_lsb_);
         break;
       }
-      case SensorFaultKind::kArrayLost: break;
+      case SensorFaultKind::kArrayLost:
+      case SensorFaultKind::kBrokenMast:
+      case SensorFaultKind::kStuckMast: break;
     }
   }
   if (plan_.dropped_frame_fraction <= 0.0) return true;

@@ -17,6 +17,17 @@
 //
 // Frames dropped whole (no Hall message) are a frame-level fault: see
 // SensorFaultPlan::dropped_frame_fraction.
+//
+// Two faults are mechanical: the mast, not the unit, fails. They change what
+// the mast does in the world, so the simulation applies them (Rm3Robot::
+// ApplyMastFault) and the recording carries them; SensorFaultInjector refuses them.
+//
+//   broken     the hinge's spring is gone: the mast hangs loose    not from the readings: a loose mast reads as a
+//              under gravity and swings with the chassis          plausible deflection (side masts hang 57 deg
+//                                                                 off their rest direction, a false contact)
+//   stuck      the hinge is seized: it holds any angle against     not from the readings: it reads as a mast that
+//              less than its breakaway torque and stays where a    rests, or one held deflected
+//              push leaves it
 
 #include <array>
 #include <cstdint>
@@ -27,9 +38,16 @@
 
 namespace wb {
 
-enum class SensorFaultKind { kFrozen, kZero, kSaturated, kDrift, kArrayLost };
+enum class SensorFaultKind { kFrozen, kZero, kSaturated, kDrift, kArrayLost, kBrokenMast, kStuckMast };
 
-std::string SensorFaultKindName(SensorFaultKind kind);  // "frozen", "zero", "saturated", "drift", "array"
+// "frozen", "zero", "saturated", "drift", "array", "broken", "stuck"
+std::string SensorFaultKindName(SensorFaultKind kind);
+// Broken and stuck masts: simulated, not injected into readings.
+bool IsMechanical(SensorFaultKind kind);
+
+// The kinds a random plan cycles through by default: the four unit faults.
+inline const std::vector<SensorFaultKind> kUnitFaultKinds = {SensorFaultKind::kFrozen, SensorFaultKind::kZero,
+                                                             SensorFaultKind::kSaturated, SensorFaultKind::kDrift};
 
 struct SensorFault {
   SensorFaultKind kind = SensorFaultKind::kFrozen;
@@ -46,21 +64,30 @@ struct SensorFaultPlan {
   bool empty() const { return faults.empty() && dropped_frame_fraction == 0.0; }
 };
 
-// "kind:target@start_s[,...]" with kind frozen|zero|saturated|drift|array, and
-// "dropped:fraction"; e.g. "frozen:12@30,array:3@60,dropped:0.02". Throws
+// "kind:target@start_s[,...]" with kind frozen|zero|saturated|drift|array|broken|stuck,
+// and "dropped:fraction"; e.g. "frozen:12@30,array:3@60,dropped:0.02". Throws
 // std::invalid_argument naming the bad item and what is expected.
 SensorFaultPlan ParseSensorFaultPlan(const std::string& spec, uint64_t seed);
+// The plan as ParseSensorFaultPlan reads it back (start times to the millisecond).
+std::string SensorFaultPlanSpec(const SensorFaultPlan& plan);
+
+// Random faults start after the 2 s standstill at the start of every track
+// (zeroing) and within the first minute, so that every track sees them.
+inline constexpr double kRandomFaultEarliest_s = 2.5;
+inline constexpr double kRandomFaultLatest_s = 60.0;
 
 // `count` whisker faults on distinct whiskers drawn from `candidates`, kinds
-// cycling frozen, zero, saturated, drift, each starting at a seeded time in
+// cycling through `kinds`, each starting at a seeded time in
 // [earliest_s, latest_s]. Deterministic per seed.
 SensorFaultPlan MakeRandomSensorFaultPlan(uint64_t seed, int count, const std::vector<int>& candidates,
-                                          double earliest_s, double latest_s);
+                                          double earliest_s, double latest_s,
+                                          const std::vector<SensorFaultKind>& kinds = kUnitFaultKinds);
 
 // Applies a plan to one frame of readings, in stamp order.
 class SensorFaultInjector {
  public:
   // `clip_lsb`: the linear range in LSB (HallSensorOptions linear_range_mT / lsb_mT).
+  // Throws std::invalid_argument for a mechanical fault: those must be simulated.
   SensorFaultInjector(SensorFaultPlan plan, int clip_lsb);
   // Returns false when the whole frame is dropped.
   bool Apply(int64_t stamp_ns, std::array<std::array<int16_t, 3>, kNumWhiskers>* readings_lsb);

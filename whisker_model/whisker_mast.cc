@@ -138,8 +138,48 @@ bool WhiskerMast::CouldTouch(btDiscreteDynamicsWorld& world) const {
   return overlap.found;
 }
 
+void WhiskerMast::Break(World& world) {
+  SetActive(world, true);
+  for (int axis = 3; axis <= 4; ++axis) {
+    hinge_->setStiffness(axis, 0, false);
+    hinge_->setDamping(axis, static_cast<btScalar>(options_.broken_damping_Nms_per_rad), false);
+  }
+  stiffness_ = 0.0;
+  faulty_ = true;
+}
+
+void WhiskerMast::Seize(World& world) {
+  SetActive(world, true);
+  const double pivot_inertia = mass_kg_ * length_m_ * length_m_ / 3.0;
+  const double k = options_.stuck_stiffness_Nm_per_rad;
+  hinge_->calculateTransforms();
+  for (int i = 0; i < 2; ++i) {
+    seized_anchor_rad_[i] = hinge_->getAngle(i);
+    hinge_->setStiffness(3 + i, static_cast<btScalar>(k), false);
+    hinge_->setDamping(3 + i, static_cast<btScalar>(2.0 * std::sqrt(k * pivot_inertia)), false);
+    hinge_->setEquilibriumPoint(3 + i, static_cast<btScalar>(seized_anchor_rad_[i]));
+  }
+  stiffness_ = 0.0;
+  faulty_ = true;
+  seized_ = true;
+}
+
+void WhiskerMast::SlideSeizedAnchor() {
+  if (!seized_) return;
+  const double max_stretch_rad = options_.stuck_breakaway_torque_Nm / options_.stuck_stiffness_Nm_per_rad;
+  hinge_->calculateTransforms();
+  for (int i = 0; i < 2; ++i) {
+    const double angle_rad = hinge_->getAngle(i);
+    const double stretch_rad = std::clamp(angle_rad - seized_anchor_rad_[i], -max_stretch_rad, max_stretch_rad);
+    if (angle_rad - stretch_rad == seized_anchor_rad_[i]) continue;
+    seized_anchor_rad_[i] = angle_rad - stretch_rad;
+    hinge_->setEquilibriumPoint(3 + i, static_cast<btScalar>(seized_anchor_rad_[i]));
+  }
+}
+
 bool WhiskerMast::IsSettled() const {
   if (!active_) return true;
+  if (faulty_) return false;
   const Eigen::Vector2d offset = DeflectionRad() - EquilibriumRad();
   const btVector3 relative_rate = mast_->getAngularVelocity() - robot_->getAngularVelocity();
   return offset.norm() < options_.settled_deflection_rad && relative_rate.length() < options_.settled_rate_radps;

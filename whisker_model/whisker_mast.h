@@ -61,6 +61,22 @@ struct MastOptions {
   double activation_margin_m = 0.03;
   double settled_deflection_rad = 1e-3;
   double settled_rate_radps = 0.05;
+
+  // Mechanical faults (sensor_faults.h). A broken hinge keeps only the rub of
+  // the torn silicone: a tenth of the critical damping of the loose mast as a
+  // pendulum (gravity stiffness m g L/2 = 0.015 N m/rad, I = 1.5e-4 kg m^2:
+  // 2 sqrt(k I) = 3e-3 N m s/rad), so it swings a few periods and settles.
+  double broken_damping_Nms_per_rad = 3e-4;
+  // A seized hinge as stick-slip friction (an elasto-plastic "bristle"): a
+  // stiff spring whose anchor slides whenever its torque would exceed the
+  // breakaway torque. It holds any angle against gravity on the mast (at most
+  // 0.015 N m: 3 mrad at 5 N m/rad) and turns, springing back only by
+  // 0.3 / 5 = 0.06 rad, under a tip force above 0.3 / 0.15 = 2 N, far below
+  // what the screws push with (0.6 x 290 N), so it cannot stall the robot.
+  // (A torque-capped motor, Bullet's own friction row, let the mast creep
+  // 0.04 rad/s under half the breakaway torque: the solver never quite holds it.)
+  double stuck_breakaway_torque_Nm = 0.3;
+  double stuck_stiffness_Nm_per_rad = 5.0;  // below the 9.4 N m/rad clamp of the 20 g mast at 1 kHz
 };
 
 class WhiskerMast {
@@ -83,8 +99,20 @@ class WhiskerMast {
   // Deflection angles (a, b) with mast direction u = Rx(a) Ry(b) z: about the
   // whisker x axis, then y.
   Eigen::Vector2d DeflectionRad() const;
-  // The (clamp-checked) spring the hinge uses.
+  // The (clamp-checked) spring the hinge uses; 0 once broken or stuck.
   double stiffness_Nm_per_rad() const { return stiffness_; }
+
+  // Mechanical faults, from now on (sensor_faults.h): a broken hinge loses its
+  // spring and turns freely; a stuck one holds its angle and turns only
+  // beyond its breakaway torque, staying where it is left. A faulty mast is
+  // always solved (its closed-form rest no longer holds), so the caller must
+  // not SetActive(false) it again.
+  void Break(World& world);
+  void Seize(World& world);
+  bool faulty() const { return faulty_; }
+  // A stuck hinge's anchor follows the mast wherever the spring torque would
+  // pass the breakaway torque; call before every physics step (no-op otherwise).
+  void SlideSeizedAnchor();
 
  private:
   // Static equilibrium under gravity in the current chassis attitude, as hinge angles.
@@ -101,6 +129,9 @@ class WhiskerMast {
   btTransform T_body_whisker_;
   btTransform T_mast_whisker_;
   double stiffness_ = 0.0;
+  bool faulty_ = false;
+  bool seized_ = false;
+  Eigen::Vector2d seized_anchor_rad_ = Eigen::Vector2d::Zero();
 };
 
 // Contact flags of all masts from the world's contact manifolds, in one pass.

@@ -56,20 +56,43 @@ TEST_F(StudyPlanTest, TheFinalTestRunsTheBestConfigurationForFiveLoopsAndAddsThe
   EXPECT_EQ(plan.tracks.back(), "random");
 }
 
-TEST_F(StudyPlanTest, TheFaultStudyRunsS2WithNoneFourEightSixteenFaultyWhiskersAndALostArray) {
+TEST_F(StudyPlanTest, TheFaultStudyRunsS2WithNoneFourEightSixteenFaultyWhiskersALostArrayAndEightFaultyMasts) {
   const StudyPlan plan = PlanStudy(Options(StudyPhase::kFaults));
   EXPECT_EQ(plan.configurations, (std::vector<std::string>{"S2"}));
-  ASSERT_EQ(plan.fault_cases.size(), 5u);
-  EXPECT_EQ(plan.fault_cases[0].first, "none");
-  EXPECT_TRUE(plan.fault_cases[0].second.empty());
+  ASSERT_EQ(plan.fault_cases.size(), 6u);
+  EXPECT_EQ(plan.fault_cases[0].name, "none");
+  EXPECT_TRUE(plan.fault_cases[0].replay_faults.empty());
   const WhiskerMask s2 = ParseWhiskerConfiguration("S2");
   for (size_t i = 1; i <= 3; ++i) {
-    const SensorFaultPlan& faults = plan.fault_cases[i].second;
-    EXPECT_EQ(faults.faults.size(), size_t{4} << (i - 1)) << plan.fault_cases[i].first;
+    const SensorFaultPlan& faults = plan.fault_cases[i].replay_faults;
+    EXPECT_EQ(faults.faults.size(), size_t{4} << (i - 1)) << plan.fault_cases[i].name;
     for (const SensorFault& f : faults.faults) EXPECT_TRUE(s2.test(static_cast<size_t>(f.target))) << f.target;
   }
-  ASSERT_EQ(plan.fault_cases[4].second.faults.size(), 1u);
-  EXPECT_EQ(plan.fault_cases[4].second.faults[0].kind, SensorFaultKind::kArrayLost);
+  ASSERT_EQ(plan.fault_cases[4].replay_faults.faults.size(), 1u);
+  EXPECT_EQ(plan.fault_cases[4].replay_faults.faults[0].kind, SensorFaultKind::kArrayLost);
+
+  // The masts are simulated: no replay faults, a recording of their own per track.
+  const FaultCase& masts = plan.fault_cases[5];
+  EXPECT_EQ(masts.name, "8 masts");
+  EXPECT_TRUE(masts.replay_faults.empty());
+  const SensorFaultPlan mast_plan = ParseSensorFaultPlan(masts.mast_faults, 0);
+  ASSERT_EQ(mast_plan.faults.size(), 8u);
+  int broken = 0;
+  for (const SensorFault& f : mast_plan.faults) {
+    EXPECT_TRUE(IsMechanical(f.kind));
+    EXPECT_TRUE(s2.test(static_cast<size_t>(f.target))) << f.target;
+    broken += f.kind == SensorFaultKind::kBrokenMast;
+  }
+  EXPECT_EQ(broken, 4);
+  ASSERT_EQ(plan.datasets.size(), 2 * plan.tracks.size());
+  EXPECT_EQ(plan.datasets.back().mast_faults, masts.mast_faults);
+  EXPECT_NE(DatasetFileName(plan.datasets.back()), DatasetFileName(plan.datasets.front()));
+}
+
+TEST(DatasetFileNameTest, NamesTheMastFaultsOfARecordingInAPortableFileName) {
+  EXPECT_EQ(DatasetFileName({"circle", 3, 1, ""}), "circle_3loops_seed1.mcap");
+  EXPECT_EQ(DatasetFileName({"circle", 3, 1, "broken:12@30.5,stuck:40@10"}),
+            "circle_3loops_seed1_masts_broken-12at30.5_stuck-40at10.mcap");
 }
 
 TEST_F(StudyPlanTest, RejectsAnUnknownTrackConfigurationOrEstimatorBeforeAnyWork) {

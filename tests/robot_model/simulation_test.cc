@@ -120,5 +120,33 @@ TEST(Simulation, SensorRateThatDoesNotDivideThePhysicsRateIsRejected) {
   EXPECT_NO_THROW(ValidateSimulationOptions(options));
 }
 
+TEST(Simulation, ABrokenSideMastHangsDownFromItsStartTimeAndIsRecordedInTheParameters) {
+  SimulationOptions options;
+  options.track.name = "line";
+  options.max_duration_s = 4.0;  // the 2 s standstill, then driving on bare floor
+  constexpr int kRightSideMast = WhiskerIndex(7, 3);
+  constexpr int kHealthySideMast = WhiskerIndex(7, 4);
+  options.mast_faults = ParseSensorFaultPlan("broken:" + std::to_string(kRightSideMast) + "@1", 0);
+  double before_rad = 0.0, after_rad = 0.0, healthy_max_rad = 0.0;
+  Simulate(options, [&](const SimFrame& frame) {
+    const double angle_rad = frame.deflection_rad[kRightSideMast].norm();
+    if (frame.stamp_ns < 1000000000) before_rad = std::max(before_rad, angle_rad);
+    if (frame.stamp_ns > 3000000000) after_rad = angle_rad;
+    healthy_max_rad = std::max(healthy_max_rad, frame.deflection_rad[kHealthySideMast].norm());
+  });
+  // Rest direction 57 deg off straight down (tilt 2.15 rad about x); loose, it hangs down.
+  EXPECT_LT(before_rad, 0.02);
+  EXPECT_NEAR(after_rad, M_PI - 2.15, 0.1);
+  EXPECT_LT(healthy_max_rad, 0.02);
+  EXPECT_EQ(SimulationOptionsToJson(options)["mast_faults"], "broken:59@1");
+  EXPECT_FALSE(SimulationOptionsToJson(SimulationOptions{}).contains("mast_faults"));
+}
+
+TEST(Simulation, AUnitFaultAsAMastFaultIsRejected) {
+  SimulationOptions options;
+  options.mast_faults = ParseSensorFaultPlan("frozen:3@1", 0);
+  EXPECT_THROW(ValidateSimulationOptions(options), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace wb

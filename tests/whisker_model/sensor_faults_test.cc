@@ -163,5 +163,41 @@ TEST(SensorFaultPlan, RandomFaultsFallOnDistinctCandidateWhiskersAndDependOnlyOn
   EXPECT_THROW(MakeRandomSensorFaultPlan(5, 11, candidates, 2.5, 60.0), std::invalid_argument);
 }
 
+TEST(SensorFaultPlan, MastFaultsParseAndTheirSpecReadsBackToTheSamePlan) {
+  const SensorFaultPlan plan = ParseSensorFaultPlan("broken:56@2.5,stuck:12,frozen:3@1.25", 1);
+  ASSERT_EQ(plan.faults.size(), 3u);
+  EXPECT_EQ(plan.faults[0].kind, SensorFaultKind::kBrokenMast);
+  EXPECT_EQ(plan.faults[1].kind, SensorFaultKind::kStuckMast);
+  EXPECT_TRUE(IsMechanical(plan.faults[0].kind));
+  EXPECT_FALSE(IsMechanical(plan.faults[2].kind));
+  EXPECT_EQ(SensorFaultPlanSpec(plan), "broken:56@2.5,stuck:12@0,frozen:3@1.25");
+  const SensorFaultPlan again = ParseSensorFaultPlan(SensorFaultPlanSpec(plan), 1);
+  ASSERT_EQ(again.faults.size(), plan.faults.size());
+  for (size_t i = 0; i < plan.faults.size(); ++i) {
+    EXPECT_EQ(again.faults[i].kind, plan.faults[i].kind);
+    EXPECT_EQ(again.faults[i].target, plan.faults[i].target);
+    EXPECT_EQ(again.faults[i].start_s, plan.faults[i].start_s);
+  }
+}
+
+TEST(SensorFaultInjector, RefusesMastFaultsWhichOnlyASimulationCanProduce) {
+  EXPECT_THROW(SensorFaultInjector(ParseSensorFaultPlan("broken:5@1", 1), 1327), std::invalid_argument);
+  EXPECT_THROW(SensorFaultInjector(ParseSensorFaultPlan("stuck:5", 1), 1327), std::invalid_argument);
+}
+
+TEST(SensorFaultPlan, ARandomMastPlanCyclesTheGivenKindsOnDistinctWhiskers) {
+  std::vector<int> candidates;
+  for (int w = 0; w < 20; ++w) candidates.push_back(w);
+  const SensorFaultPlan plan = MakeRandomSensorFaultPlan(
+      3, 6, candidates, 2.5, 60.0, {SensorFaultKind::kBrokenMast, SensorFaultKind::kStuckMast});
+  ASSERT_EQ(plan.faults.size(), 6u);
+  std::set<int> whiskers;
+  for (size_t i = 0; i < plan.faults.size(); ++i) {
+    EXPECT_EQ(plan.faults[i].kind, i % 2 == 0 ? SensorFaultKind::kBrokenMast : SensorFaultKind::kStuckMast);
+    whiskers.insert(plan.faults[i].target);
+  }
+  EXPECT_EQ(whiskers.size(), 6u);
+}
+
 }  // namespace
 }  // namespace wb

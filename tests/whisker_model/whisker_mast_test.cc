@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -79,6 +80,62 @@ TEST(WhiskerMast, RestingMastSagsToTheClosedFormEquilibrium) {
   mast.SetActive(world, true);
   for (int i = 0; i < 2000; ++i) world.Step();
   EXPECT_NEAR((mast.DeflectionRad() - resting).norm(), 0.0, 2e-4);
+}
+
+// A mast on a fixed base, its rest direction 45 deg off straight down.
+struct TiltedMastRig {
+  TiltedMastRig() {
+    auto* base_shape = world.AdoptShape(std::make_unique<btBoxShape>(btVector3(0.05, 0.05, 0.05)));
+    base = world.AddBody("base", base_shape, 0.0, btTransform(btQuaternion::getIdentity(), btVector3(0, 0, 1)),
+                         kGroupRobot, 0);
+    mast = std::make_unique<WhiskerMast>(world, base, T_base_whisker, WhiskerMount{}, MastOptions{}, 0);
+    mast->SetActive(world, true);
+  }
+  // Angle between the mast and world -z.
+  double AngleFromDownRad() const {
+    const Eigen::Vector3d u = mast->MastDirWhisker();
+    const btVector3 u_world = T_base_whisker.getBasis() * btVector3(u.x(), u.y(), u.z());
+    return std::acos(std::clamp(-u_world.z(), -1.0, 1.0));
+  }
+  World world;
+  const btTransform T_base_whisker{btQuaternion(btVector3(1, 0, 0), 0.75 * M_PI), btVector3(0, 0, 0)};
+  btRigidBody* base = nullptr;
+  std::unique_ptr<WhiskerMast> mast;
+};
+
+TEST(WhiskerMast, ABrokenMastLosesItsSpringAndHangsStraightDown) {
+  TiltedMastRig rig;
+  for (int i = 0; i < 1000; ++i) rig.world.Step();
+  ASSERT_NEAR(rig.AngleFromDownRad(), M_PI / 4, 0.02);  // the spring holds it (sag 0.01 rad)
+  rig.mast->Break(rig.world);
+  EXPECT_TRUE(rig.mast->faulty());
+  EXPECT_EQ(rig.mast->stiffness_Nm_per_rad(), 0.0);
+  for (int i = 0; i < 8000; ++i) rig.world.Step();  // a lightly damped 1.6 Hz pendulum settles
+  EXPECT_LT(rig.AngleFromDownRad(), 0.03);
+  EXPECT_FALSE(rig.mast->IsSettled());  // a faulty mast is always solved
+}
+
+TEST(WhiskerMast, AStuckMastHoldsAgainstSmallTorquesAndStaysWhereAPushLeavesIt) {
+  MastRig rig(9.81);
+  rig.mast->Seize(rig.world);
+  const MastOptions options;
+  const double elastic_rad = options.stuck_breakaway_torque_Nm / options.stuck_stiffness_Nm_per_rad;
+  auto angle_rad = [&] { return std::acos(std::min(1.0, rig.mast->MastDirWhisker().z())); };
+  auto step = [&](double force_N) {
+    rig.mast->SlideSeizedAnchor();
+    rig.StepWithTipForce(force_N);
+  };
+  for (int i = 0; i < 2000; ++i) step(1.0);  // 0.15 N m, half the breakaway torque: only the elastic give
+  EXPECT_NEAR(angle_rad(), 0.15 / options.stuck_stiffness_Nm_per_rad, 0.005);
+  for (int i = 0; i < 300; ++i) step(5.0);  // 0.75 N m turns it
+  const double pushed_rad = angle_rad();
+  ASSERT_GT(pushed_rad, 0.3);
+  // A healthy mast springs back within a second (ReleasedMastReturnsToRest);
+  // a stuck one gives back only the elastic part.
+  for (int i = 0; i < 1000; ++i) step(0.0);
+  EXPECT_NEAR(angle_rad(), pushed_rad - elastic_rad, 0.01);
+  for (int i = 0; i < 5000; ++i) step(0.0);
+  EXPECT_NEAR(angle_rad(), pushed_rad - elastic_rad, 0.01);  // no creep
 }
 
 TEST(WhiskerMast, SpringBeyondBulletsStableLimitIsRefused) {

@@ -3,6 +3,7 @@
 #include <openssl/evp.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -16,14 +17,16 @@
 
 namespace wb {
 
-std::string Sha256OfFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read '" + path + "' to hash it: " + std::strerror(errno));
+namespace {
+
+// Feeds `read(buffer, size)` (returning the bytes it put there, 0 at the end) into SHA-256.
+template <typename Read>
+std::string Sha256Hex(Read read) {
   std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> ctx(EVP_MD_CTX_new(), EVP_MD_CTX_free);
   EVP_DigestInit_ex(ctx.get(), EVP_sha256(), nullptr);
   std::vector<char> buffer(1 << 16);
-  while (in.read(buffer.data(), static_cast<std::streamsize>(buffer.size())) || in.gcount() > 0) {
-    EVP_DigestUpdate(ctx.get(), buffer.data(), static_cast<size_t>(in.gcount()));
+  for (size_t n = read(buffer.data(), buffer.size()); n > 0; n = read(buffer.data(), buffer.size())) {
+    EVP_DigestUpdate(ctx.get(), buffer.data(), n);
   }
   unsigned char digest[EVP_MAX_MD_SIZE];
   unsigned int length = 0;
@@ -31,6 +34,27 @@ std::string Sha256OfFile(const std::string& path) {
   std::ostringstream hex;
   for (unsigned int i = 0; i < length; ++i) hex << std::hex << std::setw(2) << std::setfill('0') << int(digest[i]);
   return hex.str();
+}
+
+}  // namespace
+
+std::string Sha256OfFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read '" + path + "' to hash it: " + std::strerror(errno));
+  return Sha256Hex([&](char* buffer, size_t size) {
+    in.read(buffer, static_cast<std::streamsize>(size));
+    return static_cast<size_t>(in.gcount());
+  });
+}
+
+std::string Sha256OfString(const std::string& bytes) {
+  size_t offset = 0;
+  return Sha256Hex([&](char* buffer, size_t size) {
+    const size_t n = std::min(size, bytes.size() - offset);
+    std::copy_n(bytes.data() + offset, n, buffer);
+    offset += n;
+    return n;
+  });
 }
 
 std::string ReadFileToString(const std::string& path) {

@@ -8,6 +8,8 @@ namespace wb {
 
 // Lower-case hex SHA-256 of a file's bytes. Throws std::runtime_error if unreadable.
 std::string Sha256OfFile(const std::string& path);
+// Lower-case hex SHA-256 of a string's bytes.
+std::string Sha256OfString(const std::string& bytes);
 
 // A whole file's bytes. Throws std::runtime_error naming the path if unreadable.
 std::string ReadFileToString(const std::string& path);

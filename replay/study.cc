@@ -543,18 +543,9 @@ bool DatasetKey::operator<(const DatasetKey& other) const {
 std::string DatasetFileName(const DatasetKey& key) {
   std::string name = key.track + "_" + std::to_string(key.loops) + "loops_seed" + std::to_string(key.seed);
   if (!key.mast_faults.empty()) {
-    name += "_masts_";
-    for (char ch : key.mast_faults) {
-      if (ch == ':') {
-        name += '-';
-      } else if (ch == '@') {
-        name += "at";
-      } else if (ch == ',') {
-        name += '_';
-      } else {
-        name += ch;
-      }
-    }
+    // The spec itself is too long for a file name; it is in the recording and in study.json.
+    const size_t faults = 1 + static_cast<size_t>(std::count(key.mast_faults.begin(), key.mast_faults.end(), ','));
+    name += "_" + std::to_string(faults) + "masts_" + Sha256OfString(key.mast_faults).substr(0, 10);
   }
   return name + ".mcap";
 }

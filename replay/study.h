@@ -66,8 +66,8 @@ struct DatasetKey {
   std::string mast_faults;
   bool operator<(const DatasetKey& other) const;
 };
-// "<track>_<loops>loops_seed<seed>.mcap", with "_masts_<faults>" before the
-// extension when masts are faulty (e.g. "_masts_broken-12at30.5_stuck-40at10")
+// "<track>_<loops>loops_seed<seed>.mcap"; with faulty masts
+// "<track>_<loops>loops_seed<seed>_<n>masts_<10 hex of the spec's SHA-256>.mcap"
 std::string DatasetFileName(const DatasetKey& key);
 
 // One case of the fault study: unit faults injected at replay and/or

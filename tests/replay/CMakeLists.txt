@@ -1,5 +1,5 @@
 wb_add_test_program(replay_tests
-  SOURCES cdr_test.cc dataset_reader_test.cc dataset_writer_test.cc mcap_writer_test.cc
+  SOURCES cdr_test.cc dataset_reader_test.cc dataset_writer_test.cc file_util_test.cc mcap_writer_test.cc
           metrics_test.cc pcd_test.cc study_test.cc trajectory_test.cc
   LIBS wb_replay)
 

@@ -89,10 +89,12 @@ TEST_F(StudyPlanTest, TheFaultStudyRunsS2WithNoneFourEightSixteenFaultyWhiskersA
   EXPECT_NE(DatasetFileName(plan.datasets.back()), DatasetFileName(plan.datasets.front()));
 }
 
-TEST(DatasetFileNameTest, NamesTheMastFaultsOfARecordingInAPortableFileName) {
+TEST(DatasetFileNameTest, NamesARecordingWithFaultyMastsByTheirCountAndAHashOfTheirSpec) {
   EXPECT_EQ(DatasetFileName({"circle", 3, 1, ""}), "circle_3loops_seed1.mcap");
-  EXPECT_EQ(DatasetFileName({"circle", 3, 1, "broken:12@30.5,stuck:40@10"}),
-            "circle_3loops_seed1_masts_broken-12at30.5_stuck-40at10.mcap");
+  const std::string masts = DatasetFileName({"circle", 3, 1, "broken:12@30.5,stuck:40@10"});
+  EXPECT_EQ(masts.rfind("circle_3loops_seed1_2masts_", 0), 0u) << masts;
+  EXPECT_EQ(masts.size(), std::string("circle_3loops_seed1_2masts_0123456789.mcap").size()) << masts;
+  EXPECT_NE(masts, DatasetFileName({"circle", 3, 1, "broken:12@30.5,stuck:40@11"}));
 }
 
 TEST_F(StudyPlanTest, RejectsAnUnknownTrackConfigurationOrEstimatorBeforeAnyWork) {

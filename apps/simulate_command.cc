@@ -7,6 +7,7 @@
 
 #include "apps/commands.h"
 #include "apps/simulation_dataset.h"
+#include "robot_model/calibration_places.h"
 #include "replay/file_util.h"
 #include "whiskerbench/version.h"
 
@@ -23,6 +24,7 @@ struct SimulateArgs {
   SimulationOptions options;
   std::string output;
   std::string readout = "12bit";
+  std::string place;
   std::string mast_faults;
   int random_mast_faults = 0;
   uint64_t mast_fault_seed = 1;
@@ -30,6 +32,14 @@ struct SimulateArgs {
 };
 
 void RunSimulate(SimulateArgs& args) {
+  if (!args.place.empty()) {
+    const SimulationOptions& given = args.options;
+    SimulationOptions spin = CalibrationSpinOptions(FindCalibrationPlace(args.place), given.seed);
+    spin.sensor_rate_hz = given.sensor_rate_hz;
+    spin.arena.floor = given.arena.floor;
+    spin.max_duration_s = given.max_duration_s;
+    args.options = spin;
+  }
   SimulationOptions& options = args.options;
   options.hall.fast_8bit_readout = args.readout == "8bit";
   options.mast_faults = ParseSensorFaultPlan(args.mast_faults, args.mast_fault_seed);
@@ -105,6 +115,12 @@ void AddSimulateCommand(CLI::App& app) {
                   "Stop after this many simulated seconds (0 = the whole track)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  cmd->add_option("--place", args->place,
+                  "Calibration spin: two full turns on the spot at one of the places of docs/place_recognition.md "
+                  "(B1, B2 bricks; S1, S2 bricks, spoiled; W1, W2 near walls; F1, F2 bare floor); replaces --track "
+                  "and --loops")
+      ->excludes(cmd->get_option("--track"))
+      ->excludes(cmd->get_option("--loops"));
   cmd->add_option("--mast-faults", args->mast_faults,
                   "Mechanical mast faults to simulate: kind:whisker@start_s,... with kind broken (the spring is "
                   "gone: the mast hangs loose) or stuck (the hinge is seized); recorded in the dataset");

@@ -102,7 +102,25 @@ std::vector<double> RoughFloorHeights(const ArenaLayout& layout, uint64_t seed, 
 
 }  // namespace
 
-void BuildArena(World& world, const ArenaLayout& layout, uint64_t seed) {
+namespace {
+
+btTransform MovingObstaclePose(const MovingObstacle& o, double t_s) {
+  const std::vector<MovingObstacle::Waypoint>& path = o.path;
+  size_t k = 0;
+  while (k + 1 < path.size() && path[k + 1].t_s <= t_s) ++k;
+  double x_m = path[k].x_m, y_m = path[k].y_m;
+  if (k + 1 < path.size() && t_s > path[k].t_s) {
+    const double f = (t_s - path[k].t_s) / (path[k + 1].t_s - path[k].t_s);
+    x_m += f * (path[k + 1].x_m - x_m);
+    y_m += f * (path[k + 1].y_m - y_m);
+  }
+  return btTransform(btQuaternion(btVector3(0, 0, 1), o.yaw_rad),
+                     btVector3(x_m, y_m, ObstacleSize(o.kind).z() / 2));
+}
+
+}  // namespace
+
+ArenaBodies BuildArena(World& world, const ArenaLayout& layout, uint64_t seed) {
   const int mask = kGroupRobot | kGroupWhisker;
   if (layout.floor.roughness_stddev_m <= 0.0) {
     auto* plane = world.AdoptShape(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0));
@@ -134,6 +152,31 @@ void BuildArena(World& world, const ArenaLayout& layout, uint64_t seed) {
     box->setMargin(0.002);
     const btTransform T(btQuaternion(btVector3(0, 0, 1), o.yaw_rad), btVector3(o.x_m, o.y_m, size.z() / 2));
     world.AddBody("obstacle_" + std::to_string(i) + "_" + ObstacleName(o.kind), box, 0.0, T, kGroupEnvironment, mask);
+  }
+  ArenaBodies bodies;
+  for (size_t i = 0; i < layout.moving_obstacles.size(); ++i) {
+    const MovingObstacle& o = layout.moving_obstacles[i];
+    if (o.path.empty()) throw std::invalid_argument("moving obstacle " + std::to_string(i) + " has no path");
+    for (size_t k = 1; k < o.path.size(); ++k) {
+      if (!(o.path[k].t_s > o.path[k - 1].t_s)) {
+        throw std::invalid_argument("moving obstacle " + std::to_string(i) + ": waypoint " + std::to_string(k) +
+                                    " at " + std::to_string(o.path[k].t_s) + " s does not come after the one before");
+      }
+    }
+    const Eigen::Vector3d size = ObstacleSize(o.kind);
+    auto* box = world.AdoptShape(std::make_unique<btBoxShape>(btVector3(size.x() / 2, size.y() / 2, size.z() / 2)));
+    box->setMargin(0.002);
+    btRigidBody* body = world.AddBody("moving_obstacle_" + std::to_string(i) + "_" + ObstacleName(o.kind), box, 0.0,
+                                      MovingObstaclePose(o, 0.0), kGroupEnvironment, kGroupWhisker);
+    body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+    bodies.moving.push_back(body);
+  }
+  return bodies;
+}
+
+void MoveObstacles(const ArenaLayout& layout, const ArenaBodies& bodies, double t_s) {
+  for (size_t i = 0; i < bodies.moving.size(); ++i) {
+    bodies.moving[i]->getMotionState()->setWorldTransform(MovingObstaclePose(layout.moving_obstacles[i], t_s));
   }
 }
 

@@ -20,6 +20,9 @@
 namespace wb {
 
 class World;
+}  // namespace wb
+class btRigidBody;
+namespace wb {
 
 enum class ObstacleKind : int {
   kBox20x20x8 = 1,   // box x 0.2, y 0.2, height 0.08 m
@@ -41,6 +44,22 @@ struct Obstacle {
   double yaw_rad;  // rotation of the obstacle's x axis from the world x axis
 };
 
+// An obstacle slid along the floor during a run: piecewise linear through
+// `path` (held at the first point before it and at the last after it). It
+// stands for what the second seed paper's passers-by were to its robot
+// (seeds/002 section V-B): something in the scene that was not there before.
+// Only the whiskers feel it: the screws' support rays and the chassis pass
+// through it, so sliding it in under the spinning robot cannot lift or push it.
+struct MovingObstacle {
+  struct Waypoint {
+    double t_s = 0.0;
+    double x_m = 0.0, y_m = 0.0;  // footprint centre, world frame
+  };
+  ObstacleKind kind = ObstacleKind::kBox20x20x8;
+  double yaw_rad = 0.0;
+  std::vector<Waypoint> path;  // at least one, times increasing
+};
+
 struct FloorOptions {
   // Flat by default. A heightfield of small seeded irregularities when > 0:
   // value noise with this standard deviation (the mine-floor model of
@@ -56,15 +75,26 @@ struct ArenaLayout {
   double min_x_m = -4.6, max_x_m = 7.2;  // 11.8 m
   double min_y_m = -5.3, max_y_m = 1.9;  // 7.2 m
   std::vector<Obstacle> obstacles;
+  std::vector<MovingObstacle> moving_obstacles;  // none in the thesis layout
   FloorOptions floor;
 };
 
 // Our layout of the thesis environment (see the header comment).
 ArenaLayout ThesisArenaLayout();
 
-// Adds floor and obstacles (static bodies) to the world. `seed` draws the
-// heightfield when the floor is rough; the heightfield data lives in the World.
-void BuildArena(World& world, const ArenaLayout& layout, uint64_t seed);
+// The kinematic bodies of the layout's moving obstacles, in its order.
+struct ArenaBodies {
+  std::vector<btRigidBody*> moving;
+};
+
+// Adds floor and obstacles (static bodies, moving ones kinematic, after all the
+// static ones) to the world. `seed` draws the heightfield when the floor is
+// rough; the heightfield data lives in the World.
+ArenaBodies BuildArena(World& world, const ArenaLayout& layout, uint64_t seed);
+
+// Puts every moving obstacle where it is at `t_s`; call before each step
+// (Bullet derives the kinematic velocity from the move).
+void MoveObstacles(const ArenaLayout& layout, const ArenaBodies& bodies, double t_s);
 
 
 }  // namespace wb

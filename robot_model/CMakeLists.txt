@@ -1,4 +1,5 @@
 add_library(wb_robot_model
+  calibration_places.cc
   kinematics.cc
   odometry.cc
   path_follower.cc

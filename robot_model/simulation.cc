@@ -57,7 +57,7 @@ SimulationStats Simulate(const SimulationOptions& options, const std::function<v
   ValidateSimulationOptions(options);
   const Track track = MakeTrack(options.track);
   World world(options.world);
-  BuildArena(world, options.arena, options.seed);
+  const ArenaBodies arena = BuildArena(world, options.arena, options.seed);
   Rm3Robot robot(world, options.robot, PoseToIsometry(track.start()));
   OdometrySensors odometry(options.seed, options.odometry, options.robot.kinematics, PoseToIsometry(track.start()));
   std::vector<HallSensor> hall;
@@ -143,6 +143,7 @@ SimulationStats Simulate(const SimulationOptions& options, const std::function<v
     robot.SetScrewCommand(screw_radps);
     for (int k = 0; k < ticks_per_frame; ++k) {
       robot.UpdateMotors(options.world.dt_s);
+      MoveObstacles(options.arena, arena, world.time_s() + options.world.dt_s);
       world.Step();
     }
   }
@@ -186,7 +187,19 @@ nlohmann::json SimulationOptionsToJson(const SimulationOptions& o) {
                    {"gyro_noise_density_radps_sqrt_hz", o.odometry.gyro_noise_density_radps_sqrt_hz},
                    {"gyro_random_walk_radps2_sqrt_hz", o.odometry.gyro_random_walk_radps2_sqrt_hz},
                    {"gyro_turn_on_bias_radps", o.odometry.gyro_turn_on_bias_radps}};
-  // Only when there are any, so a healthy recording's parameters (and bytes) stay as they were.
+  // Only when set, so the thesis tracks' recorded parameters (and bytes) stay as they were.
+  if (o.track.start) {
+    j["track"]["start"] = {{"x_m", o.track.start->x_m}, {"y_m", o.track.start->y_m}, {"yaw_rad", o.track.start->yaw_rad}};
+  }
+  if (!o.arena.moving_obstacles.empty()) {
+    nlohmann::json moving = nlohmann::json::array();
+    for (const MovingObstacle& m : o.arena.moving_obstacles) {
+      nlohmann::json path = nlohmann::json::array();
+      for (const MovingObstacle::Waypoint& w : m.path) path.push_back({w.t_s, w.x_m, w.y_m});
+      moving.push_back({{"kind", ObstacleName(m.kind)}, {"yaw_rad", m.yaw_rad}, {"path_t_x_y", path}});
+    }
+    j["arena"]["moving_obstacles"] = moving;
+  }
   if (!o.mast_faults.faults.empty()) j["mast_faults"] = SensorFaultPlanSpec(o.mast_faults);
   return j;
 }

@@ -158,7 +158,7 @@ Track MakeTrack(const TrackOptions& options) {
   Track track;
   track.name_ = options.name;
   track.loops_ = options.loops;
-  track.start_ = options.name == "line" ? Pose2{0.0, 1.02, 0.0} : Pose2{};
+  track.start_ = options.start ? *options.start : options.name == "line" ? Pose2{0.0, 1.02, 0.0} : Pose2{};
 
   // All pieces with the loop (or random element) they belong to.
   std::vector<std::pair<TrackPiece, int>> pieces;

@@ -22,6 +22,7 @@
 // trapezoidal ramps at 0.2 m/s^2 where the robot starts, stops or reverses.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,9 @@ struct TrackOptions {
   double accel_mps2 = 0.2;
   double spin_accel_radps2 = 0.3;
   double settle_s = 2.0;  // standing still at the start (and end): gyro bias estimation
+  // Where the track begins, in the world frame; unset: the track's own start
+  // (the common start, or (0, 1.02) for the line). Calibration spins use it.
+  std::optional<Pose2> start;
 };
 
 // A reference sample: pose, its time derivative in the robot frame, and the

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <set>
+#include <stdexcept>
+
+#include "physics/world.h"
 
 namespace wb {
 namespace {
@@ -33,6 +36,46 @@ TEST(Arena, UsesAllSixObstacleKinds) {
   std::set<ObstacleKind> kinds;
   for (const Obstacle& o : ThesisArenaLayout().obstacles) kinds.insert(o.kind);
   EXPECT_EQ(kinds.size(), 6u);
+}
+
+TEST(Arena, AMovingObstacleFollowsItsPathAndOnlyTheWhiskersFeelIt) {
+  World world;
+  ArenaLayout layout;  // bare floor
+  MovingObstacle intruder;
+  intruder.kind = ObstacleKind::kBox20x20x8;
+  intruder.path = {{1.0, 0.0, 0.0}, {3.0, 2.0, 0.0}};
+  layout.moving_obstacles = {intruder};
+  const ArenaBodies bodies = BuildArena(world, layout, 1);
+  ASSERT_EQ(bodies.moving.size(), 1u);
+  auto x_at = [&](double t_s) {
+    MoveObstacles(layout, bodies, t_s);
+    world.Step();
+    return bodies.moving[0]->getWorldTransform().getOrigin().x();
+  };
+  EXPECT_NEAR(x_at(0.5), 0.0, 1e-9);  // held at the first waypoint
+  EXPECT_NEAR(x_at(2.0), 1.0, 1e-9);
+  EXPECT_NEAR(x_at(9.0), 2.0, 1e-9);  // and at the last
+  EXPECT_NEAR(bodies.moving[0]->getWorldTransform().getOrigin().z(), 0.04, 1e-9);
+
+  // A downward ray 5 cm above its top: a whisker's sees it, a screw support ray does not.
+  const btVector3 from(2.0, 0.0, 0.13), to(2.0, 0.0, -0.01);
+  for (const int group : {int{kGroupWhisker}, int{kGroupRobot}}) {
+    btCollisionWorld::ClosestRayResultCallback ray(from, to);
+    ray.m_collisionFilterGroup = group;
+    ray.m_collisionFilterMask = kGroupEnvironment;
+    world.bullet().rayTest(from, to, ray);
+    ASSERT_TRUE(ray.hasHit());
+    EXPECT_NEAR(ray.m_hitPointWorld.z(), group == kGroupWhisker ? 0.08 : 0.0, 1e-6) << "group " << group;
+  }
+}
+
+TEST(Arena, AMovingObstacleWhosePathGoesBackInTimeIsRejected) {
+  World world;
+  ArenaLayout layout;
+  MovingObstacle intruder;
+  intruder.path = {{2.0, 0.0, 0.0}, {1.0, 1.0, 0.0}};
+  layout.moving_obstacles = {intruder};
+  EXPECT_THROW(BuildArena(world, layout, 1), std::invalid_argument);
 }
 
 }  // namespace

@@ -4,11 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <set>
+#include <string>
 
 #include "physics/arena.h"
+#include "robot_model/calibration_places.h"
 #include "robot_model/rm3_robot.h"
 #include "robot_model/tracks.h"
 
@@ -47,6 +50,14 @@ Rect AtPose(const Pose2& pose, double x_robot, double y_robot, double half_x, do
   return {pose.x_m + c * x_robot - s * y_robot, pose.y_m + s * x_robot + c * y_robot, pose.yaw_rad, half_x, half_y};
 }
 
+// Distance from a point to an oriented rectangle (0 inside).
+double Distance(const Pose2& point, const Rect& r) {
+  const double dx = point.x_m - r.cx, dy = point.y_m - r.cy;
+  const double u = std::cos(r.yaw) * dx + std::sin(r.yaw) * dy;
+  const double v = -std::sin(r.yaw) * dx + std::cos(r.yaw) * dy;
+  return std::hypot(std::max(0.0, std::abs(u) - r.half_x), std::max(0.0, std::abs(v) - r.half_y));
+}
+
 bool IsWall(ObstacleKind kind) { return kind == ObstacleKind::kWall40x8x30 || kind == ObstacleKind::kWall15x20x40; }
 
 std::vector<TrackOptions> AllTracks() {
@@ -65,31 +76,60 @@ std::vector<TrackOptions> AllTracks() {
   return tracks;
 }
 
-TEST(ArenaClearance, NoScrewEverRunsIntoABoxAndNoWallTouchesTheChassis) {
+// Asserts that along `track` no screw runs into a box and no wall touches the chassis.
+void ExpectClearOfObstacles(const Track& track, const std::string& label) {
   const ArenaLayout layout = ThesisArenaLayout();
   const Rm3Options robot;
-  for (const TrackOptions& options : AllTracks()) {
-    const Track track = MakeTrack(options);
-    for (double t = 0; t <= track.duration_s(); t += 0.05) {
-      const Pose2 pose = track.At(t).pose;
-      const Rect chassis = AtPose(pose, 0, 0, robot.chassis_size_m.x() / 2, robot.chassis_size_m.y() / 2);
-      for (const Obstacle& o : layout.obstacles) {
-        const Rect obstacle = ObstacleRect(o);
-        if (IsWall(o.kind)) {
-          ASSERT_FALSE(Overlap(chassis, obstacle))
-              << options.name << " at t = " << t << " s hits " << ObstacleName(o.kind) << " at (" << o.x_m << ", "
-              << o.y_m << ")";
-          continue;
-        }
-        for (int i = 0; i < kNumScrews; ++i) {
-          const Rect screw = AtPose(pose, kScrewSideX[i] * robot.screw_x_m, kScrewSideY[i] * robot.screw_y_m,
-                                    robot.screw_length_m / 2, robot.kinematics.radius_m);
-          ASSERT_FALSE(Overlap(screw, obstacle))
-              << options.name << " (seed " << options.seed << ") at t = " << t << " s: screw " << kScrewNames[i]
-              << " runs into " << ObstacleName(o.kind) << " at (" << o.x_m << ", " << o.y_m << ")";
-        }
+  for (double t = 0; t <= track.duration_s(); t += 0.05) {
+    const Pose2 pose = track.At(t).pose;
+    const Rect chassis = AtPose(pose, 0, 0, robot.chassis_size_m.x() / 2, robot.chassis_size_m.y() / 2);
+    for (const Obstacle& o : layout.obstacles) {
+      const Rect obstacle = ObstacleRect(o);
+      if (IsWall(o.kind)) {
+        ASSERT_FALSE(Overlap(chassis, obstacle)) << label << " at t = " << t << " s hits " << ObstacleName(o.kind)
+                                                 << " at (" << o.x_m << ", " << o.y_m << ")";
+        continue;
+      }
+      for (int i = 0; i < kNumScrews; ++i) {
+        const Rect screw = AtPose(pose, kScrewSideX[i] * robot.screw_x_m, kScrewSideY[i] * robot.screw_y_m,
+                                  robot.screw_length_m / 2, robot.kinematics.radius_m);
+        ASSERT_FALSE(Overlap(screw, obstacle)) << label << " at t = " << t << " s: screw " << kScrewNames[i]
+                                               << " runs into " << ObstacleName(o.kind) << " at (" << o.x_m << ", "
+                                               << o.y_m << ")";
       }
     }
+  }
+}
+
+TEST(ArenaClearance, NoScrewEverRunsIntoABoxAndNoWallTouchesTheChassis) {
+  for (const TrackOptions& options : AllTracks()) {
+    ExpectClearOfObstacles(MakeTrack(options), options.name + " (seed " + std::to_string(options.seed) + ")");
+  }
+}
+
+TEST(ArenaClearance, CalibrationSpinsClearEveryObstacleAndOnlyBrickPlacesHaveABoxWithinReach) {
+  const ArenaLayout layout = ThesisArenaLayout();
+  const Rm3Options robot;
+  for (const CalibrationPlace& place : CalibrationPlaces()) {
+    const Track track = MakeTrack(CalibrationSpinOptions(place, 1).track);
+    ExpectClearOfObstacles(track, "spin at " + place.name);
+    std::set<size_t> under_whiskers;
+    double nearest_wall_m = 1e9;
+    for (double t = 0; t <= track.duration_s(); t += 0.05) {
+      const Rect bottom_field = AtPose(track.At(t).pose, 0, 0, 0.3, 0.2);
+      for (size_t k = 0; k < layout.obstacles.size(); ++k) {
+        if (Overlap(bottom_field, ObstacleRect(layout.obstacles[k]))) under_whiskers.insert(k);
+      }
+    }
+    for (const Obstacle& o : layout.obstacles) {
+      if (IsWall(o.kind)) nearest_wall_m = std::min(nearest_wall_m, Distance(place.pose, ObstacleRect(o)));
+    }
+    const bool bricks = place.kind == "bricks" || place.kind == "spoiled";
+    EXPECT_EQ(under_whiskers.size(), bricks ? 1u : 0u) << place.name;
+    // Side whisker tips reach 0.59 m from the centre, the chassis corners 0.62 m,
+    // which ExpectClearOfObstacles keeps off every wall: no place has a wall in reach.
+    if (place.kind == "wall") EXPECT_LT(nearest_wall_m, 0.8) << place.name;
+    EXPECT_EQ(place.moving_obstacles.empty(), place.kind != "spoiled") << place.name;
   }
 }
 

@@ -1,0 +1,69 @@
+#include "robot_model/calibration_places.h"
+
+#include <stdexcept>
+
+namespace wb {
+
+namespace {
+
+// The spin (tracks.h): 2 s standing, then 4 pi at 0.3 rad/s with 1 s ramps;
+// the first turn ends at about 23.4 s, the second at 44.9 s. The intruder
+// comes in a third of the way into the second turn and leaves before its end.
+constexpr double kIntruderIn_s = 29.0;
+constexpr double kIntruderArrives_s = 31.0;
+constexpr double kIntruderLeaves_s = 35.0;
+constexpr double kIntruderOut_s = 37.0;
+
+// A 0.2 m box slid in from 1 m away to `(x_m, y_m)` and back out.
+MovingObstacle Intruder(double x_m, double y_m) {
+  MovingObstacle m;
+  m.kind = ObstacleKind::kBox20x20x8;
+  m.path = {{kIntruderIn_s, x_m - 1.0, y_m},
+            {kIntruderArrives_s, x_m, y_m},
+            {kIntruderLeaves_s, x_m, y_m},
+            {kIntruderOut_s, x_m - 1.0, y_m}};
+  return m;
+}
+
+}  // namespace
+
+const std::vector<CalibrationPlace>& CalibrationPlaces() {
+  // Box positions from ThesisArenaLayout (physics/arena.cc). Off-centre by
+  // (6, 4) cm the 0.2 m box reaches 0.21 m from the spin centre, inside the
+  // screws' free circle of 0.227 m; the 0.3 m box (half-diagonal 0.18 m) by 3 cm.
+  // Each place's neighbours are more than the chassis corner radius (0.62 m) away.
+  static const std::vector<CalibrationPlace> places = {
+      {"B1", "bricks", "off-centre over the 0.2 m box on the loop's top straight", {1.26, 0.04, 0.0}, {}, true},
+      {"B2", "bricks", "off-centre over the 0.3 m box on the line track", {1.63, 1.02, 0.0}, {}, true},
+      {"S1", "spoiled", "over the 0.2 m box on the line track; a box slides in during the second turn",
+       {2.86, 1.06, 0.0}, {Intruder(2.58, 1.02)}, false},
+      {"S2", "spoiled", "over the 0.2 m box on the loop's bottom straight; a box slides in during the second turn",
+       {2.26, -3.46, 0.0}, {Intruder(1.98, -3.50)}, false},
+      {"W1", "wall", "0.7 m from the 0.4 m tall wall left of the line track", {0.8, 0.765, 0.0}, {}, false},
+      {"W2", "wall", "0.7 m from the wall inside the loop's left straight", {0.32, -2.0, 0.0}, {}, false},
+      {"F1", "floor", "bare floor beyond the eight's left circle", {-3.0, -3.5, 0.0}, {}, false},
+      {"F2", "floor", "bare floor in the middle of the loop", {2.2, -1.6, 0.0}, {}, false},
+  };
+  return places;
+}
+
+const CalibrationPlace& FindCalibrationPlace(const std::string& name) {
+  std::string names;
+  for (const CalibrationPlace& p : CalibrationPlaces()) {
+    if (p.name == name) return p;
+    names += (names.empty() ? "" : ", ") + p.name;
+  }
+  throw std::invalid_argument("unknown calibration place '" + name + "': expected one of " + names);
+}
+
+SimulationOptions CalibrationSpinOptions(const CalibrationPlace& place, uint64_t seed) {
+  SimulationOptions options;
+  options.seed = seed;
+  options.track.name = "spin";
+  options.track.loops = 1;
+  options.track.start = place.pose;
+  options.arena.moving_obstacles = place.moving_obstacles;
+  return options;
+}
+
+}  // namespace wb

@@ -5,6 +5,7 @@
 // the robot sees, frame by frame, never the simulator or the ground truth.
 
 #include <Eigen/Geometry>
+#include <array>
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <memory>
@@ -27,12 +28,20 @@ struct LoopClosure {
   Eigen::Isometry3d T_from_to = Eigen::Isometry3d::Identity();
 };
 
+// The raw field of one enabled whisker whose reading passed the health checks,
+// normalised per axis to 0..1 over the sensor's linear range: (B + range) / (2 range).
+struct NormalisedReading {
+  int whisker = 0;
+  std::array<float, 3> field_01{};
+};
+
 struct EstimatorFrame {
   int64_t stamp_ns = 0;
   Eigen::Isometry3d T_odom_robot = Eigen::Isometry3d::Identity();  // wheel-and-gyro odometry
   Eigen::Vector3d gyro_radps = Eigen::Vector3d::Zero();
   Eigen::Vector3d accel_mps2 = Eigen::Vector3d::Zero();
   std::vector<TipObservation> contacts;  // enabled whiskers in contact only
+  std::vector<NormalisedReading> readings;  // in whisker order; place recognition (place_recognition.h) uses them
 };
 
 class Estimator {
@@ -55,6 +64,9 @@ class Estimator {
   virtual int RejectedLoopClosures() const { return 0; }
   // Every parameter in effect (defaults and overrides), for the result's provenance.
   virtual nlohmann::json Parameters() const { return nlohmann::json::object(); }
+  // Counts the estimator keeps of its own decisions, by name (core: loop
+  // candidates rejected by place recognition), for the result.
+  virtual nlohmann::json Statistics() const { return nlohmann::json::object(); }
 };
 
 // Odometry as the estimate, contacts placed with it into a voxel map: the

@@ -7,6 +7,7 @@ add_library(wb_slam
   internal/odometry_scale.cc
   internal/pose_graph.cc
   internal/registration.cc
+  place_recognition.cc
   thesis_estimator.cc
 )
 # slam/ depends on no other folder of the bench: estimators see EstimatorFrame only.

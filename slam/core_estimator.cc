@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "slam/internal/keyframe_correction.h"
 #include "slam/internal/odometry_scale.h"
@@ -9,6 +10,7 @@
 #include "slam/internal/pose_graph.h"
 #include "slam/internal/registration.h"
 #include "slam/internal/voxel_map.h"
+#include "slam/place_recognition.h"
 #include "slam/se2.h"
 
 namespace wb {
@@ -52,6 +54,8 @@ std::vector<internal::NamedParameter> Fields(CoreOptions& o) {
           {"loop_sigma_rad", &o.loop_sigma_rad},
           {"loop_huber_scale", &o.loop_huber_scale},
           {"optimiser_iterations", &o.optimiser_iterations},
+          {"place_threshold", &o.place_threshold},
+          {"place_window_frames", &o.place_window_frames},
           {"scale_estimation", &o.scale_estimation},
           {"scale_refresh_change", &o.scale_refresh_change},
           {"scale_min_groups", &o.scale.min_groups},
@@ -73,7 +77,17 @@ struct Node {
   int64_t stamp_ns = 0;
   int first_frame = 0;
   Cloud tips_node_m;  // contacts while the node was the latest, in its frame
+  // With place recognition on: the super template of the window ending at the
+  // node's first frame, and whether the whiskers touched anything in that frame.
+  SuperTemplate place_template;
+  bool place_touching = false;
 };
+
+SuperTemplateOptions PlaceTemplateOptions(const CoreOptions& o) {
+  SuperTemplateOptions t;
+  t.window_frames = o.place_window_frames;
+  return t;
+}
 
 class CoreEstimator : public Estimator {
  public:
@@ -81,7 +95,8 @@ class CoreEstimator : public Estimator {
       : options_(options),
         voxel_size_m_(voxel_size_m),
         open_node_tips_(options.node_voxel_m),
-        scale_estimator_(options.scale) {}
+        scale_estimator_(options.scale),
+        place_templates_(PlaceTemplateOptions(options)) {}
 
   std::string name() const override { return "core"; }
 
@@ -101,6 +116,7 @@ class CoreEstimator : public Estimator {
     }
     const int frame_index = static_cast<int>(T_odom_frame_.size());
     T_odom_frame_.push_back(frame.T_odom_robot);
+    if (PlaceRecognitionOn()) place_templates_.AddFrame(frame.readings);
 
     if (nodes_.empty()) {
       OpenNode(frame, T_odom_robot, frame_index);
@@ -156,8 +172,13 @@ class CoreEstimator : public Estimator {
     CoreOptions copy = options_;
     return internal::ParametersToJson(Fields(copy));
   }
+  nlohmann::json Statistics() const override {
+    return {{"loop_candidates_rejected", rejected_}, {"loop_candidates_rejected_by_place_recognition", place_rejected_}};
+  }
 
  private:
+  bool PlaceRecognitionOn() const { return options_.place_threshold > 0.0; }
+
   // The graph with every odometry edge at the final scale estimate, solved:
   // the scale measured late in the run also corrects its start.
   internal::PoseGraph2d FinalGraph() const {
@@ -199,6 +220,10 @@ class CoreEstimator : public Estimator {
     node.travel_m = travel_m_;
     node.stamp_ns = frame.stamp_ns;
     node.first_frame = frame_index;
+    if (PlaceRecognitionOn()) {
+      node.place_template = place_templates_.Current();
+      node.place_touching = !frame.contacts.empty();
+    }
     if (nodes_.empty()) {
       graph_.AddNode(T_odom_robot);  // world = odometry frame at the start
     } else {
@@ -262,7 +287,7 @@ class CoreEstimator : public Estimator {
       for (const Eigen::Vector3d& p : nodes_[static_cast<size_t>(n)].tips_node_m) scan_anchor_m.push_back(T_anchor_node * p);
     }
     if (static_cast<int>(scan_anchor_m.size()) < options_.scan_min_points) return;
-    if (TryLoopClosures(anchor, first, scan_anchor_m)) graph_.Optimise(options_.optimiser_iterations);
+    if (TryLoopClosures(anchor, first, last_closed, scan_anchor_m)) graph_.Optimise(options_.optimiser_iterations);
   }
 
   // The nearest node of each earlier pass within the search radius, most recent pass first.
@@ -301,13 +326,18 @@ class CoreEstimator : public Estimator {
     return candidates;
   }
 
+  // The target pass of a candidate: the nodes within loop_target_window_m of travel of it.
+  bool InTargetWindow(int candidate, int n) const {
+    return std::abs(nodes_[static_cast<size_t>(n)].travel_m - nodes_[static_cast<size_t>(candidate)].travel_m) <=
+           options_.loop_target_window_m;
+  }
+
   Cloud TargetAround(int candidate, int scan_first) const {
-    const Node& c = nodes_[static_cast<size_t>(candidate)];
     const Se2 T_candidate_world = graph_.pose(candidate).inverse();
     Cloud target_m;
     for (int n = 0; n < scan_first; ++n) {
       const Node& node = nodes_[static_cast<size_t>(n)];
-      if (std::abs(node.travel_m - c.travel_m) > options_.loop_target_window_m) continue;
+      if (!InTargetWindow(candidate, n)) continue;
       const Se2 T_candidate_node = T_candidate_world * graph_.pose(n);
       for (const Eigen::Vector3d& p : node.tips_node_m) target_m.push_back(T_candidate_node * p);
     }
@@ -366,12 +396,40 @@ class CoreEstimator : public Estimator {
     return false;
   }
 
-  bool TryLoopClosures(int anchor, int scan_first, const Cloud& scan_anchor_m) {
+  // The best difference score (eq. 1) between a touching template of the scan
+  // (nodes scan_first..scan_last) and one of the candidate's target pass.
+  // Every pair, as eq. 2 takes the best of the memory: scan and target line up
+  // only within the drift correction (up to max_correction_m, two or three
+  // nodes), so the node at the scan node's place can be anywhere in the
+  // target. Touching templates only: a whisker at rest reads the same
+  // everywhere, so two contact-free templates would match at any two places.
+  // +infinity when either side has none (nothing recognised).
+  double PlaceScore(int scan_first, int scan_last, int candidate) const {
+    double best = std::numeric_limits<double>::infinity();
+    for (int s = scan_first; s <= scan_last; ++s) {
+      const Node& scan_node = nodes_[static_cast<size_t>(s)];
+      if (!scan_node.place_touching) continue;
+      for (int n = 0; n < scan_first; ++n) {
+        const Node& target_node = nodes_[static_cast<size_t>(n)];
+        if (!target_node.place_touching || !InTargetWindow(candidate, n)) continue;
+        best = std::min(best, DifferenceScore(scan_node.place_template, target_node.place_template));
+      }
+    }
+    return best;
+  }
+
+  bool TryLoopClosures(int anchor, int scan_first, int scan_last, const Cloud& scan_anchor_m) {
     bool added = false;
     const internal::Icp2dOptions icp = IcpOptions();
     for (const int candidate : LoopCandidates(anchor, scan_first)) {
       const Cloud target = TargetAround(candidate, scan_first);
       if (static_cast<int>(target.size()) < options_.loop_target_min_points) continue;
+      // Before ICP, which costs far more.
+      if (PlaceRecognitionOn() && PlaceScore(scan_first, scan_last, candidate) > options_.place_threshold) {
+        ++rejected_;
+        ++place_rejected_;
+        continue;
+      }
       const Se2 guess = graph_.pose(candidate).inverse() * graph_.pose(anchor);
       internal::ScanMatcher2d matcher(target);
       const internal::Icp2dResult fit = matcher.Align(scan_anchor_m, guess, icp);
@@ -423,10 +481,12 @@ class CoreEstimator : public Estimator {
   int scan_first_node_ = -1;
   std::vector<LoopClosure> accepted_;
   int rejected_ = 0;
+  int place_rejected_ = 0;  // of rejected_, by place recognition
   internal::OdometryScaleEstimator scale_estimator_;
   double scale_ = 1.0;  // true per odometry distance in the live graph's edges
   std::vector<int> touching_;
   std::vector<double> tip_forward_m_;
+  SuperTemplateBuilder place_templates_;  // fed every frame while place recognition is on
 };
 
 }  // namespace

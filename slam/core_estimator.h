@@ -76,6 +76,15 @@ struct CoreOptions {
   double loop_huber_scale = 2.0;  // whitened: residuals beyond 2 sigma count linearly
   int optimiser_iterations = 30;
 
+  // Place recognition (place_recognition.h) as one more test of a loop
+  // candidate: the scan must look like the target pass in the raw whisker
+  // fields too. Passes when the best difference score between their touching
+  // templates is at most place_threshold; take a spin calibration's s_thresh.
+  // <= 0 switches the test off, the default: the geometry alone decides, as
+  // before, and EstimatorFrame::readings are not used.
+  double place_threshold = 0.0;
+  int place_window_frames = 5;  // frames per template (SuperTemplateOptions); the calibration's window
+
   // Odometry distance scale from the whiskers passing edges (odometry_scale.h);
   // the live graph adopts a new estimate when it moved by scale_refresh_change.
   bool scale_estimation = true;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "slam/estimator.h"
@@ -16,6 +17,8 @@ namespace {
 // slip at the first turn-around, so on the second forward pass it puts the
 // robot 0.35 m ahead of where it was on the first: the nearest-looking box is
 // the neighbour of the right one (0.15 m away), the right one 0.35 m.
+// Every whisker also reports its raw field (for place recognition): 0.5 at
+// rest, 0.8 along x and 0.3 along y in contact, plus seeded noise of +-0.005.
 struct SyntheticRun {
   std::vector<EstimatorFrame> frames;
   std::vector<Eigen::Isometry3d> T_world_robot;
@@ -40,6 +43,8 @@ SyntheticRun RepeatedPatternRun() {
   SyntheticRun run;
   const double step_m = 0.2 / 100.0;  // 0.2 m/s at 100 Hz
   double x_m = 0.0, odom_x_m = 0.0;
+  std::mt19937_64 rng(7);
+  const auto noise_01 = [&rng] { return static_cast<float>(0.01 * (static_cast<double>(rng() >> 11) * 0x1.0p-53 - 0.5)); };
   const int out_frames = static_cast<int>(7.0 / step_m);
   for (int i = 0; i < 3 * out_frames; ++i) {
     const bool reverse = i >= out_frames && i < 2 * out_frames;
@@ -54,7 +59,13 @@ SyntheticRun RepeatedPatternRun() {
     for (int array = 0; array < 5; ++array) {
       for (int column = 0; column < 8; ++column) {
         const Eigen::Vector3d tip_robot_m(-0.2625 + 0.075 * column, -0.1 + 0.05 * array, 0.1);
-        if (OnABox(x_m + tip_robot_m.x(), tip_robot_m.y())) frame.contacts.push_back({array * 8 + column, tip_robot_m});
+        const bool touching = OnABox(x_m + tip_robot_m.x(), tip_robot_m.y());
+        if (touching) frame.contacts.push_back({array * 8 + column, tip_robot_m});
+        NormalisedReading reading;
+        reading.whisker = array * 8 + column;
+        reading.field_01 = {(touching ? 0.8f : 0.5f) + noise_01(), (touching ? 0.3f : 0.5f) + noise_01(),
+                            0.5f + noise_01()};
+        frame.readings.push_back(reading);
       }
     }
     run.frames.push_back(frame);
@@ -94,6 +105,37 @@ TEST(CoreEstimator, WithoutTheAmbiguityTestTheSameRunClosesAFalseLoop) {
   const SyntheticRun run = RepeatedPatternRun();
   const auto estimator = Replayed(run, {{"ambiguity_restarts", 0}});
   EXPECT_GT(FalseClosures(*estimator, run), 0);
+}
+
+TEST(CoreEstimator, WithATinyPlaceThresholdALoopTheGeometryAcceptsIsRejectedByRecognition) {
+  const SyntheticRun run = RepeatedPatternRun();
+  const auto geometry_only = Replayed(run, {{"ambiguity_restarts", 0}});
+  ASSERT_FALSE(geometry_only->AcceptedLoopClosures().empty());
+  EXPECT_EQ(geometry_only->Statistics().at("loop_candidates_rejected_by_place_recognition").get<int>(), 0);
+  // The noise alone keeps every score above 1e-6.
+  const auto gated = Replayed(run, {{"ambiguity_restarts", 0}, {"place_threshold", 1e-6}});
+  EXPECT_TRUE(gated->AcceptedLoopClosures().empty());
+  const int by_recognition = gated->Statistics().at("loop_candidates_rejected_by_place_recognition").get<int>();
+  EXPECT_GT(by_recognition, 0);
+  EXPECT_EQ(gated->RejectedLoopClosures(), by_recognition);  // recognition comes before ICP
+}
+
+TEST(CoreEstimator, APlaceThresholdEveryScoreMeetsLeavesTheGeometrysDecisions) {
+  // Fields are 0..1, so every score of two touching templates is at most 1.
+  const SyntheticRun run = RepeatedPatternRun();
+  const auto geometry_only = Replayed(run, {{"ambiguity_restarts", 0}});
+  const auto gated = Replayed(run, {{"ambiguity_restarts", 0}, {"place_threshold", 1.0}});
+  EXPECT_EQ(gated->AcceptedLoopClosures().size(), geometry_only->AcceptedLoopClosures().size());
+  EXPECT_EQ(gated->RejectedLoopClosures(), geometry_only->RejectedLoopClosures());
+  EXPECT_EQ(gated->Statistics().at("loop_candidates_rejected_by_place_recognition").get<int>(), 0);
+  EXPECT_EQ(gated->Map(), geometry_only->Map());
+}
+
+TEST(CoreEstimator, ThePlaceTestIsOffByDefaultAndSetByName) {
+  EXPECT_EQ(MakeCoreEstimator(0.01, nlohmann::json::object())->Parameters().at("place_threshold").get<double>(), 0.0);
+  const auto core = MakeCoreEstimator(0.01, {{"place_threshold", 0.05}, {"place_window_frames", 3}});
+  EXPECT_DOUBLE_EQ(core->Parameters().at("place_threshold").get<double>(), 0.05);
+  EXPECT_EQ(core->Parameters().at("place_window_frames").get<int>(), 3);
 }
 
 TEST(CoreEstimator, ReturnsAnOptimisedPoseForEveryFrameAndTheSameOnesEveryRun) {

@@ -108,17 +108,7 @@ TEST(TemplateMemory, NeverMatchesTheMostRecentMinGapTemplates) {
   EXPECT_FALSE(young.Match(query).familiar);
 }
 
-// A spin at the `spin` track's 0.3 rad/s sampled at 100 Hz: every whisker
-// axis a smooth periodic function of the heading plus seeded Gaussian noise;
-// whisker 7 is excluded as faulty in every third frame.
-struct Spin {
-  std::vector<SuperTemplate> templates;
-  std::vector<double> heading_rad;  // of each template's last frame
-};
-
-constexpr double kTurnRate_radps = 0.3;
-constexpr double kFrame_s = 0.01;
-
+// Seeded draws of our own (std distributions differ between standard libraries).
 class Gaussian {
  public:
   explicit Gaussian(uint64_t seed) : rng_(seed) {}
@@ -132,6 +122,52 @@ class Gaussian {
  private:
   std::mt19937_64 rng_;
 };
+
+TEST(TemplateMemory, FindsTheSameBestMatchAsComparingWithEveryTemplate) {
+  // Match gives up on a template as soon as it cannot beat the best so far;
+  // the answer must be the one of comparing with all of them to the end.
+  Gaussian random(99);
+  const auto random_template = [&random] {
+    SuperTemplateBuilder builder;  // 5 frames
+    for (int frame = 0; frame < 5; ++frame) {
+      std::vector<NormalisedReading> readings;
+      for (int w = 0; w < kTemplateWhiskers; ++w) {
+        if (random.Uniform() < 0.1) continue;  // excluded as faulty
+        readings.push_back({w, {static_cast<float>(random.Uniform()), static_cast<float>(random.Uniform()),
+                                static_cast<float>(random.Uniform())}});
+      }
+      builder.AddFrame(readings);
+    }
+    return builder.Current();
+  };
+  TemplateMemoryOptions options;
+  options.min_gap = 3;
+  TemplateMemory memory(options);
+  for (int i = 0; i < 200; ++i) memory.Add(random_template());
+  for (int q = 0; q < 5; ++q) {
+    const SuperTemplate query = random_template();
+    int best = -1;
+    double best_score = kInf;
+    for (int i = 0; i + options.min_gap < memory.size(); ++i) {
+      const double d = DifferenceScore(query, memory.at(i));
+      if (d < best_score) best = i, best_score = d;
+    }
+    const TemplateMatch match = memory.Match(query);
+    EXPECT_EQ(match.index, best);
+    EXPECT_EQ(match.score, best_score);
+  }
+}
+
+// A spin at the `spin` track's 0.3 rad/s sampled at 100 Hz: every whisker
+// axis a smooth periodic function of the heading plus seeded Gaussian noise;
+// whisker 7 is excluded as faulty in every third frame.
+struct Spin {
+  std::vector<SuperTemplate> templates;
+  std::vector<double> heading_rad;  // of each template's last frame
+};
+
+constexpr double kTurnRate_radps = 0.3;
+constexpr double kFrame_s = 0.01;
 
 // `burst_begin_rad`..`burst_end_rad` of heading: half the whiskers read 0.3
 // higher (people walking past the field).
@@ -238,7 +274,8 @@ TEST(CalibrateFromSpins, SaysWhyWhenTheRecordingHoldsNoFullTurn) {
   const SpinCalibration c = CalibrateFromSpins(MakeSpin(1.5 * M_PI, 0.01).templates);
   EXPECT_TRUE(c.failed);
   EXPECT_EQ(c.first_turn_end, -1);
-  EXPECT_NE(c.reason.find("first turn"), std::string::npos) << c.reason;
+  // The detector never fired (not: it fired and nothing fitted).
+  EXPECT_EQ(c.reason.rfind("no end of the first turn", 0), 0u) << c.reason;
 }
 
 TEST(SpinCalibrationCsv, WritesOneRowPerTemplateWithItsRegion) {

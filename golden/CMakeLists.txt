@@ -8,6 +8,7 @@ add_library(wb_golden
   image_compare.cc
   internal/bitmap_font.cc
   internal/canvas.cc
+  internal/chart_style.cc
   osmesa_renderer.cc
   png_io.cc
   renderer.cc

@@ -7,28 +7,23 @@
 
 #include "golden/internal/bitmap_font.h"
 #include "golden/internal/canvas.h"
+#include "golden/internal/chart_style.h"
 #include "golden/renderer.h"
 
 namespace wb {
 namespace {
 
+using internal::Box;
 using internal::Canvas;
 using internal::FormatTick;
-using internal::NiceStepAtLeast;
 using internal::TextWidthPx;
 
-const Rgb8 kTextRgb{40, 40, 40};
-const Rgb8 kGridRgb{225, 225, 225};
-const Rgb8 kAxisRgb{90, 90, 90};
 constexpr int kLegendSwatchPx = 36;
-constexpr int kPanelGapPx = 28;
 
 struct Layout {
-  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // plot area [x0, x1) x [y0, y1)
-  double panel_x = 0;
+  internal::FigureFrame frame;
   int loops = 0;
-  double y_step = 0.1;
-  double y_top = 0.5;
+  internal::ValueAxis y_axis;
 };
 
 Layout ComputeLayout(const std::vector<ChartSeries>& series, const ChartOptions& options) {
@@ -54,35 +49,27 @@ Layout ComputeLayout(const std::vector<ChartSeries>& series, const ChartOptions&
       max_rmse = std::max(max_rmse, value);
     }
     layout.loops = std::max(layout.loops, static_cast<int>(one.rmse_m.size()));
-    panel_w = std::max(panel_w, kLegendSwatchPx + 4 * s + TextWidthPx(one.label, s));
+    panel_w = std::max(panel_w, internal::LegendColumn::RowWidthPx(one.label, kLegendSwatchPx, s));
   }
-  // About five horizontal grid lines, with a little headroom above the highest value.
-  layout.y_step = max_rmse > 0.0 ? NiceStepAtLeast(max_rmse / 5.0) : 0.1;
-  layout.y_top = std::max(1.0, std::ceil(max_rmse * 1.05 / layout.y_step)) * layout.y_step;
-
-  const int margin = options.margin_px;
-  const int line_h = internal::kLineHeight * s;
-  // The y axis name sits above the plot, clear of the top tick label.
-  double top = margin + line_h + internal::kGlyphRows * s;
-  if (!options.title.empty()) top += internal::kGlyphRows * (s + 1) + line_h;
-  layout.x0 = margin + TextWidthPx(FormatTick(layout.y_top, layout.y_step), s) + 4 * s;
-  layout.y0 = top;
-  layout.x1 = options.width_px - margin - panel_w - kPanelGapPx;
-  layout.y1 = options.height_px - margin - internal::kGlyphRows * s - line_h - 3 * s;
-  layout.panel_x = layout.x1 + kPanelGapPx;
-  if (layout.x1 - layout.x0 < 64 || layout.y1 - layout.y0 < 64) {
-    throw std::invalid_argument("RenderLoopErrorChart: " + std::to_string(options.width_px) +
-                                " x " + std::to_string(options.height_px) +
-                                " px leaves less than 64 px for the plot");
-  }
+  layout.y_axis = internal::RoundedValueAxis(max_rmse);
+  internal::FrameSpec spec;
+  spec.width_px = options.width_px;
+  spec.height_px = options.height_px;
+  spec.margin_px = options.margin_px;
+  spec.text_scale = s;
+  spec.has_title = !options.title.empty();
+  spec.y_tick_label_width_px = TextWidthPx(FormatTick(layout.y_axis.top, layout.y_axis.step), s);
+  spec.panel_width_px = panel_w;
+  layout.frame = internal::LayOutFrame(spec, "RenderLoopErrorChart");
   return layout;
 }
 
 ChartView ViewOf(const Layout& layout) {
+  const Box& plot = layout.frame.plot;
   ChartView view;
-  view.px_per_loop = (layout.x1 - layout.x0) / layout.loops;
-  view.px_per_metre = (layout.y1 - layout.y0) / layout.y_top;
-  view.origin_px = {layout.x0 - 0.5 * view.px_per_loop, layout.y1};
+  view.px_per_loop = (plot.x1 - plot.x0) / layout.loops;
+  view.px_per_metre = (plot.y1 - plot.y0) / layout.y_axis.top;
+  view.origin_px = {plot.x0 - 0.5 * view.px_per_loop, plot.y1};
   return view;
 }
 
@@ -140,39 +127,23 @@ ChartView ComputeLoopErrorChartView(const std::vector<ChartSeries>& series,
 
 Image RenderLoopErrorChart(const std::vector<ChartSeries>& series, const ChartOptions& options) {
   const Layout layout = ComputeLayout(series, options);
+  const Box& plot = layout.frame.plot;
   const ChartView view = ViewOf(layout);
   const int s = options.text_scale;
-  const double glyph_h = internal::kGlyphRows * s;
-  const double line_h = internal::kLineHeight * s;
   Canvas canvas;
 
-  // Horizontal grid and y tick labels; k counts steps so values do not accumulate error.
-  const int y_ticks = static_cast<int>(std::lround(layout.y_top / layout.y_step));
-  for (int k = 0; k <= y_ticks; ++k) {
-    const double y = std::floor(view.ToPixel(0, k * layout.y_step).y());
-    if (k > 0) canvas.FillRect(layout.x0, y, layout.x1, y + 1, kGridRgb);
-    const std::string label = FormatTick(k * layout.y_step, layout.y_step);
-    canvas.DrawText(layout.x0 - 4 * s - TextWidthPx(label, s), y - 0.5 * glyph_h, s, label,
-                    kTextRgb);
-  }
+  internal::DrawValueGrid(layout.y_axis, plot, s, &canvas);
   // x ticks at every loop whose label does not run into the previous one.
-  double last_label_right = -INFINITY;
+  internal::XTickLabels x_labels(plot, s);
   for (int loop = 1; loop <= layout.loops; ++loop) {
     const double x = std::floor(view.ToPixel(loop, 0).x());
-    const std::string label = std::to_string(loop);
-    const double label_left = x - 0.5 * TextWidthPx(label, s);
-    if (label_left <= last_label_right + 3 * s) continue;
-    canvas.FillRect(x, layout.y1, x + 1, layout.y1 + 2 * s, kAxisRgb);
-    canvas.DrawText(label_left, layout.y1 + 3 * s, s, label, kTextRgb);
-    last_label_right = label_left + TextWidthPx(label, s);
+    if (x_labels.Draw(x, std::to_string(loop), &canvas)) {
+      internal::DrawXTickMark(x, plot, s, &canvas);
+    }
   }
-  // Axes: left and bottom.
-  canvas.FillRect(layout.x0 - 1, layout.y0, layout.x0, layout.y1 + 1, kAxisRgb);
-  canvas.FillRect(layout.x0 - 1, layout.y1, layout.x1, layout.y1 + 1, kAxisRgb);
-  canvas.DrawText(0.5 * (layout.x0 + layout.x1 - TextWidthPx(options.x_label, s)),
-                  layout.y1 + 3 * s + line_h, s, options.x_label, kTextRgb);
-  canvas.DrawText(layout.x0 - 4 * s - TextWidthPx("0.0", s), layout.y0 - line_h - 0.5 * glyph_h, s,
-                  options.y_label, kTextRgb);
+  internal::DrawLeftAndBottomAxes(plot, &canvas);
+  internal::DrawAxisNames(plot, options.x_label, options.y_label,
+                          plot.x0 - 4 * s - TextWidthPx("0.0", s), s, &canvas);
 
   for (size_t k = 0; k < series.size(); ++k) {
     const ChartSeries& one = series[k];
@@ -196,21 +167,21 @@ Image RenderLoopErrorChart(const std::vector<ChartSeries>& series, const ChartOp
     }
   }
 
-  double legend_y = layout.y0;
+  internal::LegendColumn legend(layout.frame.panel.x0, plot.y0, kLegendSwatchPx, s, 4);
   for (size_t k = 0; k < series.size(); ++k) {
-    const double mid = legend_y + 0.5 * glyph_h;
-    canvas.FillSegment({layout.panel_x, mid}, {layout.panel_x + kLegendSwatchPx, mid},
-                       options.line_width_px, series[k].rgb);
-    DrawMarker({layout.panel_x + 0.5 * kLegendSwatchPx, mid}, options.marker_size_px,
-               static_cast<int>(k), series[k].rgb, &canvas);
-    canvas.DrawText(layout.panel_x + kLegendSwatchPx + 4 * s, legend_y, s, series[k].label,
-                    kTextRgb);
-    legend_y += line_h + 4 * s;
+    legend.AddRow(series[k].label, [&](const Box& swatch) {
+      const double mid = 0.5 * (swatch.y0 + swatch.y1);
+      canvas.FillSegment({swatch.x0, mid}, {swatch.x1, mid}, options.line_width_px, series[k].rgb);
+      DrawMarker({0.5 * (swatch.x0 + swatch.x1), mid}, options.marker_size_px, static_cast<int>(k),
+                 series[k].rgb, &canvas);
+    }, &canvas);
   }
   if (!options.title.empty()) {
-    const int title_scale = s + 1;
-    canvas.DrawText(0.5 * (layout.x0 + layout.x1 - TextWidthPx(options.title, title_scale)),
-                    options.margin_px, title_scale, options.title, kTextRgb);
+    // Not clamped to the margin like DrawTitle, so existing charts keep their pixels: a
+    // title wider than the plot starts left of it, perhaps off the image.
+    const int title_scale = internal::TitleScale(s);
+    canvas.DrawText(internal::CentredLeftPx(plot, options.title, title_scale), options.margin_px,
+                    title_scale, options.title, internal::kTextRgb);
   }
 
   const std::unique_ptr<Renderer> renderer =

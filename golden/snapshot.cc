@@ -7,31 +7,27 @@
 
 #include "golden/internal/bitmap_font.h"
 #include "golden/internal/canvas.h"
+#include "golden/internal/chart_style.h"
 #include "golden/renderer.h"
 
 namespace wb {
 namespace {
 
+using internal::Box;
 using internal::Canvas;
 using internal::FormatTick;
+using internal::kTextRgb;
 using internal::NiceStepAtLeast;
 using internal::TextWidthPx;
 
-const Rgb8 kTextRgb{40, 40, 40};
+// The metre grid is 222, not the charts' 225 (chart_style.h): the snapshots in
+// golden/data have it so.
 const Rgb8 kGridRgb{222, 222, 222};
 const Rgb8 kFrameRgb{140, 140, 140};
 const Rgb8 kScaleBarRgb{0, 0, 0};
-constexpr int kPanelGapPx = 28;
 constexpr int kLegendSwatchPx = 30;
 constexpr int kColourBarWidthPx = 20;
 constexpr int kColourBarSlices = 48;
-
-// Pixel rectangle [x0, x1) x [y0, y1).
-struct Box {
-  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-  double width() const { return x1 - x0; }
-  double height() const { return y1 - y0; }
-};
 
 // Plane coordinates (u, v) of a world point in the chosen view.
 Eigen::Vector2d ToPlane(const Eigen::Vector3d& p_m, SnapshotOptions::View view) {
@@ -42,9 +38,7 @@ Eigen::Vector2d ToPlane(const Eigen::Vector3d& p_m, SnapshotOptions::View view) 
 std::string HeightLabel(double z_m) { return FormatTick(z_m, 0.01) + " m"; }
 
 struct Layout {
-  Box plot;
-  Box panel;  // legend, colour bar, scale bar
-  double title_y = 0;
+  internal::FigureFrame frame;  // the panel holds legend, colour bar and scale bar
   double z_min = 0, z_max = 0;
 };
 
@@ -66,15 +60,14 @@ void ThrowUnlessValid(const char* function, const SnapshotScene& scene,
 
 Layout ComputeLayout(const SnapshotScene& scene, const SnapshotOptions& options) {
   const int s = options.text_scale;
-  const int margin = options.margin_px;
-  const int glyph_h = internal::kGlyphRows * s;
-  const int line_h = internal::kLineHeight * s;
   Layout layout;
 
   // Right panel: as wide as its widest line, wide enough for a scale bar.
   int panel_w = 120;
   for (const SnapshotScene::Path& path : scene.paths) {
-    panel_w = std::max(panel_w, kLegendSwatchPx + 2 * s * 4 + TextWidthPx(path.label, s));
+    // 4 font pixels to spare right of the label.
+    panel_w = std::max(panel_w,
+                       internal::LegendColumn::RowWidthPx(path.label, kLegendSwatchPx, s) + 4 * s);
   }
   if (!scene.map_points_m.empty()) {
     const auto [lo, hi] = std::minmax_element(
@@ -88,20 +81,16 @@ Layout ComputeLayout(const SnapshotScene& scene, const SnapshotOptions& options)
                                              TextWidthPx(HeightLabel(layout.z_max), s)));
   }
 
-  layout.title_y = margin;
-  double top = margin;
-  if (!scene.title.empty()) top += internal::kGlyphRows * (s + 1) + line_h;
-  top += line_h + glyph_h;  // the vertical axis name, clear of the top tick label
-  const double left = margin + TextWidthPx("-00.0", s) + 4 * s;
-  const double right = options.width_px - margin - panel_w - kPanelGapPx;
-  const double bottom = options.height_px - margin - glyph_h - line_h - 3 * s;
-  layout.plot = {std::round(left), std::round(top), std::round(right), std::round(bottom)};
-  layout.panel = {right + kPanelGapPx, top, static_cast<double>(options.width_px - margin), bottom};
-  if (layout.plot.width() < 64 || layout.plot.height() < 64) {
-    throw std::invalid_argument("RenderSnapshot: " + std::to_string(options.width_px) + " x " +
-                                std::to_string(options.height_px) +
-                                " px leaves less than 64 px for the plot (labels, legend, margin)");
-  }
+  internal::FrameSpec spec;
+  spec.width_px = options.width_px;
+  spec.height_px = options.height_px;
+  spec.margin_px = options.margin_px;
+  spec.text_scale = s;
+  spec.has_title = !scene.title.empty();
+  // Room for tick labels as wide as -99.9.
+  spec.y_tick_label_width_px = TextWidthPx("-00.0", s);
+  spec.panel_width_px = panel_w;
+  layout.frame = internal::LayOutFrame(spec, "RenderSnapshot");
   return layout;
 }
 
@@ -147,17 +136,12 @@ void DrawGrid(const SnapshotView& view, const Box& plot, int s, const char* vert
 
   const double u_min = (plot.x0 - view.origin_px.x()) / ppm;
   const double u_max = (plot.x1 - view.origin_px.x()) / ppm;
-  double last_label_right = -INFINITY;
+  internal::XTickLabels x_labels(plot, s);
   for (long k = static_cast<long>(std::ceil(u_min / step)); k * step <= u_max; ++k) {
     const double x = std::floor(view.origin_px.x() + ppm * (k * step));
     if (x < plot.x0 || x >= plot.x1) continue;
     canvas->FillRect(x, plot.y0, x + 1, plot.y1, kGridRgb);
-    const std::string label = FormatTick(k * step, step);
-    const double label_left = x - 0.5 * TextWidthPx(label, s);
-    if (label_left > last_label_right + 3 * s) {
-      canvas->DrawText(label_left, plot.y1 + 3 * s, s, label, kTextRgb);
-      last_label_right = label_left + TextWidthPx(label, s);
-    }
+    x_labels.Draw(x, FormatTick(k * step, step), canvas);
   }
   const double v_min = (view.origin_px.y() - plot.y1) / ppm;
   const double v_max = (view.origin_px.y() - plot.y0) / ppm;
@@ -169,16 +153,12 @@ void DrawGrid(const SnapshotView& view, const Box& plot, int s, const char* vert
     const std::string label = FormatTick(k * step, step);
     const double label_top = y - 0.5 * glyph_h;
     if (label_top + glyph_h + 2 * s < last_label_top) {
-      canvas->DrawText(plot.x0 - 4 * s - TextWidthPx(label, s), label_top, s, label, kTextRgb);
+      internal::DrawYTickLabel(label, plot, y, s, canvas);
       last_label_top = label_top;
     }
   }
-  const std::string x_name = "x [m]";
-  canvas->DrawText(0.5 * (plot.x0 + plot.x1 - TextWidthPx(x_name, s)),
-                   plot.y1 + 3 * s + internal::kLineHeight * s, s, x_name, kTextRgb);
-  canvas->DrawText(plot.x0 - 4 * s - TextWidthPx("-0", s),
-                   plot.y0 - internal::kLineHeight * s - 0.5 * glyph_h, s,
-                   std::string(vertical_name) + " [m]", kTextRgb);
+  internal::DrawAxisNames(plot, "x [m]", std::string(vertical_name) + " [m]",
+                          plot.x0 - 4 * s - TextWidthPx("-0", s), s, canvas);
 }
 
 void DrawFrame(const Box& box, const Rgb8& rgb, Canvas* canvas) {
@@ -237,21 +217,23 @@ void DrawPanel(const SnapshotScene& scene, const SnapshotOptions& options, const
   const int s = options.text_scale;
   const double line_h = internal::kLineHeight * s;
   const double glyph_h = internal::kGlyphRows * s;
-  double y = layout.panel.y0;
-  const double x = layout.panel.x0;
+  const Box& panel = layout.frame.panel;
+  const double x = panel.x0;
+  internal::LegendColumn legend(x, panel.y0, kLegendSwatchPx, s, 2);
   for (const SnapshotScene::Path& path : scene.paths) {
-    const double mid = y + 0.5 * glyph_h;
-    canvas->FillSegment({x, mid}, {x + kLegendSwatchPx, mid}, std::max(options.path_width_px, 3.0),
-                        path.rgb);
-    canvas->DrawText(x + kLegendSwatchPx + 4 * s, y, s, path.label, kTextRgb);
-    y += line_h + 2 * s;
+    legend.AddRow(path.label, [&](const Box& swatch) {
+      const double mid = 0.5 * (swatch.y0 + swatch.y1);
+      canvas->FillSegment({swatch.x0, mid}, {swatch.x1, mid}, std::max(options.path_width_px, 3.0),
+                          path.rgb);
+    }, canvas);
   }
+  double y = legend.top_px();
   if (scene.map_points_m.empty()) return;
   if (!scene.paths.empty()) y += line_h;
   canvas->DrawText(x, y, s, "height z", kTextRgb);
   y += line_h + 2 * s;
   const double bar_h =
-      std::min(240.0, layout.panel.y1 - ScaleBarHeightPx(s) - line_h - y - glyph_h);
+      std::min(240.0, panel.y1 - ScaleBarHeightPx(s) - line_h - y - glyph_h);
   if (bar_h < 2 * glyph_h) return;
   // Top of the bar is the highest point.
   for (int k = 0; k < kColourBarSlices; ++k) {
@@ -310,19 +292,20 @@ Rgb8 HeightColour(double t) {
 
 SnapshotView ComputeSnapshotView(const SnapshotScene& scene, const SnapshotOptions& options) {
   ThrowUnlessValid(__func__, scene, options);
-  return FitView(scene, options, ComputeLayout(scene, options).plot);
+  return FitView(scene, options, ComputeLayout(scene, options).frame.plot);
 }
 
 Image RenderSnapshot(const SnapshotScene& scene, const SnapshotOptions& options) {
   ThrowUnlessValid(__func__, scene, options);
   const Layout layout = ComputeLayout(scene, options);
-  const SnapshotView view = FitView(scene, options, layout.plot);
+  const Box& plot = layout.frame.plot;
+  const SnapshotView view = FitView(scene, options, plot);
   const int s = options.text_scale;
   const bool top = options.view == SnapshotOptions::View::kTop;
 
   Canvas canvas;
-  DrawGrid(view, layout.plot, s, top ? "y" : "z", &canvas);
-  DrawFrame(layout.plot, kFrameRgb, &canvas);
+  DrawGrid(view, plot, s, top ? "y" : "z", &canvas);
+  DrawFrame(plot, kFrameRgb, &canvas);
   DrawMapPoints(scene, options, view, layout, &canvas);
   for (const SnapshotScene::Path& path : scene.paths) {
     std::vector<Eigen::Vector2d> pixels;
@@ -330,14 +313,10 @@ Image RenderSnapshot(const SnapshotScene& scene, const SnapshotOptions& options)
     for (const Eigen::Vector3d& p_m : path.points_m) pixels.push_back(view.ToPixel(p_m));
     canvas.FillPolyline(pixels, options.path_width_px, path.rgb);
   }
-  DrawScaleBar(view, layout.panel, s, &canvas);
+  DrawScaleBar(view, layout.frame.panel, s, &canvas);
   DrawPanel(scene, options, layout, &canvas);
   if (!scene.title.empty()) {
-    const int title_scale = s + 1;
-    // Centred over the plot, but never starting left of the margin.
-    const double centred_x = 0.5 * (layout.plot.x0 + layout.plot.x1 - TextWidthPx(scene.title, title_scale));
-    canvas.DrawText(std::max<double>(options.margin_px, centred_x), layout.title_y, title_scale, scene.title,
-                    kTextRgb);
+    internal::DrawTitle(scene.title, plot, options.margin_px, options.margin_px, s, &canvas);
   }
 
   const std::unique_ptr<Renderer> renderer =

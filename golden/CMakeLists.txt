@@ -5,6 +5,7 @@ find_package(PNG REQUIRED)
 
 add_library(wb_golden
   chart.cc
+  curve_chart.cc
   image_compare.cc
   internal/bitmap_font.cc
   internal/canvas.cc

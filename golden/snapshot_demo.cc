@@ -1,12 +1,16 @@
-// Renders a synthetic snapshot and a loop-error chart to PNG files, for looking
-// at the renderer's output: wb_snapshot_demo [output directory, default /tmp].
+// Renders a synthetic snapshot, a loop-error chart and a curve chart to PNG files,
+// for looking at the renderer's output: wb_snapshot_demo [output directory,
+// default /tmp].
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <exception>
 #include <string>
+#include <vector>
 
 #include "golden/chart.h"
+#include "golden/curve_chart.h"
 #include "golden/png_io.h"
 #include "golden/renderer.h"
 #include "golden/snapshot.h"
@@ -57,6 +61,30 @@ wb::SnapshotScene MakeScene() {
   return scene;
 }
 
+// A calibration on the spot as in the paper's Fig. 12: two turns of 60 s at 10 Hz,
+// high difference scores over the novel first turn, low ones over the familiar
+// second turn with a spike (someone walking past), the threshold at the familiar
+// turn's maximum. Deterministic "noise" from sines.
+std::vector<wb::CurveSeries> MakeCalibration(wb::CurveChartOptions* options) {
+  wb::CurveSeries score{"min. difference score", {0, 110, 220}, {}};
+  constexpr int kFramesPerTurn = 600;
+  double familiar_max = 0.0;
+  for (int i = 0; i < 2 * kFramesPerTurn; ++i) {
+    const double noise = 0.5 + 0.25 * std::sin(i * 1.7) + 0.25 * std::sin(i * 0.31 + 1.0);
+    double d = i < kFramesPerTurn ? 0.06 + 0.05 * noise : 0.012 + 0.01 * noise;
+    if (i >= 900 && i < 915) d += 0.03 * std::sin(M_PI * (i - 900) / 15.0);
+    if (i >= kFramesPerTurn) familiar_max = std::max(familiar_max, d);
+    score.y.push_back(i == 450 ? std::nan("") : d);  // a dropped frame
+  }
+  options->title = "Calibration on the spot: difference scores";
+  options->x_step = 0.1;
+  options->horizontal_lines = {{"threshold", familiar_max, {220, 60, 40}}};
+  options->vertical_lines = {{"turn end", 60.0, {90, 90, 90}}};
+  options->bands = {{"novel turn", 0.0, 60.0, {255, 240, 220}},
+                    {"familiar turn", 60.0, 120.0, {225, 240, 225}}};
+  return {score};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -81,10 +109,16 @@ int main(int argc, char** argv) {
     const std::string chart = directory + "/wb_loop_error_chart.png";
     wb::WritePng(chart, wb::RenderLoopErrorChart(series, chart_options));
 
+    wb::CurveChartOptions curve_options;
+    const std::vector<wb::CurveSeries> curves = MakeCalibration(&curve_options);
+    const std::string curve = directory + "/wb_curve_chart.png";
+    wb::WritePng(curve, wb::RenderCurveChart(curves, curve_options));
+
     const wb::RendererInfo& info = wb::OffscreenRendererInfo();
-    std::printf("renderer  %s\nversion   %s\nwrote     %s\n          %s\n          %s\n",
+    std::printf("renderer  %s\nversion   %s\nwrote     %s\n          %s\n          %s\n"
+                "          %s\n",
                 info.renderer.c_str(), info.version.c_str(), top.c_str(), side.c_str(),
-                chart.c_str());
+                chart.c_str(), curve.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wb_snapshot_demo: %s\n", e.what());
     return 1;

@@ -35,7 +35,7 @@ struct Layout {
   double x_max = 1.0;
 };
 
-// Every legend row: series, horizontal lines, vertical lines, bands, in that order.
+// The label of every series, line and band (an empty one makes no legend row).
 template <typename Visit>
 void ForEachLegendLabel(const std::vector<CurveSeries>& series, const CurveChartOptions& options,
                         Visit visit) {

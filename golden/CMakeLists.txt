@@ -5,9 +5,11 @@ find_package(PNG REQUIRED)
 
 add_library(wb_golden
   chart.cc
+  curve_chart.cc
   image_compare.cc
   internal/bitmap_font.cc
   internal/canvas.cc
+  internal/chart_style.cc
   osmesa_renderer.cc
   png_io.cc
   renderer.cc

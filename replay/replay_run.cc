@@ -21,25 +21,6 @@ namespace wb {
 
 namespace {
 
-// The sensor model the dataset was recorded with, from its "parameters" metadata
-// (robot_model SimulationOptionsToJson); defaults where a key is absent.
-void SensorModelFromParameters(const std::string& parameters_json, HallUnitGeometry* geometry,
-                               HallSensorOptions* options) {
-  if (parameters_json.empty()) return;
-  const nlohmann::json p = nlohmann::json::parse(parameters_json);
-  if (!p.contains("hall")) return;
-  const nlohmann::json& h = p["hall"];
-  options->noise_sigma_mT = h.value("noise_sigma_mT", options->noise_sigma_mT);
-  options->lsb_mT = h.value("lsb_mT", options->lsb_mT);
-  options->linear_range_mT = h.value("linear_range_mT", options->linear_range_mT);
-  options->fast_8bit_readout = h.value("fast_8bit_readout", options->fast_8bit_readout);
-  geometry->magnet.diameter_m = h.value("magnet_diameter_m", geometry->magnet.diameter_m);
-  geometry->magnet.height_m = h.value("magnet_height_m", geometry->magnet.height_m);
-  geometry->magnet.polarization_T = h.value("polarization_T", geometry->magnet.polarization_T);
-  geometry->pivot_to_magnet_centre_m = h.value("pivot_to_magnet_centre_m", geometry->pivot_to_magnet_centre_m);
-  geometry->magnet_to_sensor_gap_m = h.value("magnet_to_sensor_gap_m", geometry->magnet_to_sensor_gap_m);
-}
-
 StampedPose Stamped(int64_t stamp_ns, const Eigen::Isometry3d& T) { return {static_cast<double>(stamp_ns) * 1e-9, T}; }
 
 nlohmann::json ThesisErrorsJson(const ThesisErrors& e) {
@@ -184,6 +165,37 @@ std::vector<Eigen::Vector3d> DecodePcd(const std::string& bytes, const std::stri
   return points_m;
 }
 
+// The sensor model the dataset was recorded with, from its "parameters" metadata
+// (robot_model SimulationOptionsToJson); defaults where a key is absent.
+void SensorModelFromParameters(const std::string& parameters_json, HallUnitGeometry* geometry,
+                               HallSensorOptions* options) {
+  if (parameters_json.empty()) return;
+  const nlohmann::json p = nlohmann::json::parse(parameters_json);
+  if (!p.contains("hall")) return;
+  const nlohmann::json& h = p["hall"];
+  options->noise_sigma_mT = h.value("noise_sigma_mT", options->noise_sigma_mT);
+  options->lsb_mT = h.value("lsb_mT", options->lsb_mT);
+  options->linear_range_mT = h.value("linear_range_mT", options->linear_range_mT);
+  options->fast_8bit_readout = h.value("fast_8bit_readout", options->fast_8bit_readout);
+  geometry->magnet.diameter_m = h.value("magnet_diameter_m", geometry->magnet.diameter_m);
+  geometry->magnet.height_m = h.value("magnet_height_m", geometry->magnet.height_m);
+  geometry->magnet.polarization_T = h.value("polarization_T", geometry->magnet.polarization_T);
+  geometry->pivot_to_magnet_centre_m = h.value("pivot_to_magnet_centre_m", geometry->pivot_to_magnet_centre_m);
+  geometry->magnet_to_sensor_gap_m = h.value("magnet_to_sensor_gap_m", geometry->magnet_to_sensor_gap_m);
+}
+
+NormalisedReading NormaliseReading(int whisker, const std::array<int16_t, 3>& reading_lsb,
+                                   const HallSensorOptions& hall) {
+  NormalisedReading normalised;
+  normalised.whisker = whisker;
+  for (int a = 0; a < 3; ++a) {
+    const double field_mT = reading_lsb[static_cast<size_t>(a)] * hall.lsb_mT;
+    normalised.field_01[static_cast<size_t>(a)] = static_cast<float>(
+        std::clamp((field_mT + hall.linear_range_mT) / (2.0 * hall.linear_range_mT), 0.0, 1.0));
+  }
+  return normalised;
+}
+
 ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& options, const std::string& output_dir,
                        const std::function<void(double)>& on_progress) {
   const WhiskerMask mask = ParseWhiskerConfiguration(options.configuration);
@@ -244,6 +256,7 @@ ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& opt
           monitor.ObserveResidual(frame.stamp_ns, d.residual_norm_mT) != Verdict::kPlausible) {
         continue;
       }
+      input.readings.push_back(NormaliseReading(w, reading, hall));
       if (!d.contact) continue;
       const Eigen::Vector3d tip = TipRobot(header.mounts[static_cast<size_t>(w)], d.mast_dir_whisker);
       input.contacts.push_back({w, tip});
@@ -365,6 +378,7 @@ ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& opt
                         {"false", closures.false_accepted},
                         {"false_if_beyond", {{"translation_m", kFalseLoopTranslation_m},
                                              {"rotation_deg", kFalseLoopRotation_deg}}}};
+  j["estimator_statistics"] = estimator->Statistics();
   nlohmann::json injected = nlohmann::json::array();
   for (const SensorFault& f : options.faults.faults) {
     injected.push_back({{"kind", SensorFaultKindName(f.kind)},

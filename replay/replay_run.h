@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "replay/metrics.h"
+#include "slam/estimator.h"
 #include "whisker_model/sensor_faults.h"
 #include "whisker_model/whisker_inverse.h"
 
@@ -63,6 +64,16 @@ struct ReplayResult {
 // bad dataset, configuration, estimator or output folder.
 ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& options, const std::string& output_dir,
                        const std::function<void(double)>& on_progress = {});
+
+// The sensor model a dataset was recorded with, from its "parameters" metadata
+// (robot_model SimulationOptionsToJson); defaults where a key is absent.
+void SensorModelFromParameters(const std::string& parameters_json, HallUnitGeometry* geometry,
+                               HallSensorOptions* options);
+
+// A raw reading as place recognition takes it (EstimatorFrame::readings): each
+// axis mapped linearly from [-linear range, +linear range] to [0, 1].
+NormalisedReading NormaliseReading(int whisker, const std::array<int16_t, 3>& reading_lsb,
+                                   const HallSensorOptions& hall);
 
 // Binary PCD v0.7, FIELDS x y z (float32), unorganised (formats.md section 6).
 std::string EncodePcd(const std::vector<Eigen::Vector3d>& points_m);

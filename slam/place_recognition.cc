@@ -377,13 +377,4 @@ SpinCalibration CalibrateFromSpins(const std::vector<SuperTemplate>& templates, 
   return c;
 }
 
-std::string SpinCalibrationCsv(const SpinCalibration& c) {
-  std::string csv = "j,min_score,detection_score,filtered_score,region\n";
-  for (size_t j = 0; j < c.min_score.size(); ++j) {
-    csv += std::to_string(j) + "," + Number(c.min_score[j]) + "," + Number(c.detection_score[j]) + "," +
-           Number(c.filtered_score[j]) + "," + SpinRegionName(c.region[j]) + "\n";
-  }
-  return csv;
-}
-
 }  // namespace wb

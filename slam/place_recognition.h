@@ -157,7 +157,7 @@ SpinThreshold ThresholdFromScores(const std::vector<double>& min_score, int nove
                                   int familiar_begin, int familiar_end);
 
 // Everything CalibrateFromSpins computed, per template index j (input order)
-// so a caller can plot it (paper Figs 4 and 12); SpinCalibrationCsv writes it.
+// so a caller can plot it (paper Figs 4 and 12; replay/place_calibration.h writes it).
 struct SpinCalibration {
   // D(j): the minimum difference score of template j against every earlier
   // template but the most recent min_gap (eq. 2's d(b)); +infinity for the first min_gap + 1.
@@ -215,9 +215,5 @@ struct SpinCalibration {
 // ends min_gap + 1 templates before F1, where the approach of the end begins.
 SpinCalibration CalibrateFromSpins(const std::vector<SuperTemplate>& templates,
                                    const SpinCalibrationOptions& options = {});
-
-// "j,min_score,detection_score,filtered_score,region\n" and one row per
-// template (inf and nan spelt so), full precision.
-std::string SpinCalibrationCsv(const SpinCalibration& calibration);
 
 }  // namespace wb

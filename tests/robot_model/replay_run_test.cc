@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -111,6 +112,44 @@ TEST(Replay, InjectedSensorFaultsAreDeclaredForTheirWhiskersOnlyAndExcluded) {
   EXPECT_GT(result.excluded_readings.at(1), 3200);
   EXPECT_GT(result.excluded_readings.at(45), 2700);
   EXPECT_NEAR(static_cast<double>(result.dropped_frames), 0.05 * 4000, 60);
+}
+
+TEST(Replay, NormalisesAReadingPerAxisLinearlyOverTheSensorsLinearRange) {
+  HallSensorOptions hall;  // +-130 mT at 0.098 mT per LSB
+  const int16_t clip_lsb = static_cast<int16_t>(std::lround(hall.linear_range_mT / hall.lsb_mT));
+  const NormalisedReading r = NormaliseReading(7, {0, clip_lsb, static_cast<int16_t>(-clip_lsb)}, hall);
+  EXPECT_EQ(r.whisker, 7);
+  EXPECT_FLOAT_EQ(r.field_01[0], 0.5f);
+  EXPECT_NEAR(r.field_01[1], 1.0, 1e-3);
+  EXPECT_NEAR(r.field_01[2], 0.0, 1e-3);
+  const NormalisedReading quarter = NormaliseReading(0, {static_cast<int16_t>(-clip_lsb / 2), 0, 0}, hall);
+  EXPECT_NEAR(quarter.field_01[0], 0.25, 1e-3);
+}
+
+TEST(Replay, GivesTheEstimatorTheNormalisedReadingsOfTheEnabledWhiskersAndRecordsItsStatistics) {
+  // The circle into its second loop: the first boxes come round again, a loop candidate.
+  const std::string path = ::testing::TempDir() + "/replay_circle_110s.mcap";
+  SimulationOptions simulation;
+  simulation.track.name = "circle";
+  simulation.track.loops = 2;
+  simulation.max_duration_s = 110.0;
+  DatasetWriter writer(path, MakeDatasetInfo(simulation, "whiskerbench test"));
+  Simulate(simulation, [&](const SimFrame& frame) { writer.Write(frame); });
+  writer.Close();
+
+  const std::string out = ::testing::TempDir() + "/replay_gate";
+  ReplayOptions options;
+  options.estimator = "core";
+  // A threshold every score meets: the gate sees readings (without them every
+  // candidate scores +infinity and is rejected by recognition).
+  options.estimator_parameters = {{"place_threshold", 1.0}};
+  const ReplayResult gated = RunReplay(path, options, out);
+  const nlohmann::json& closures = gated.json["loop_closures"];
+  ASSERT_GT(closures["accepted"].get<int>() + closures["rejected"].get<int>(), 0) << "no loop candidate to gate";
+  const nlohmann::json& statistics = gated.json["estimator_statistics"];
+  ASSERT_TRUE(statistics.contains("loop_candidates_rejected_by_place_recognition"));
+  EXPECT_EQ(statistics["loop_candidates_rejected_by_place_recognition"].get<int>(), 0);
+  EXPECT_EQ(gated.json["estimator_parameters"]["place_threshold"].get<double>(), 1.0);
 }
 
 }  // namespace

@@ -278,17 +278,5 @@ TEST(CalibrateFromSpins, SaysWhyWhenTheRecordingHoldsNoFullTurn) {
   EXPECT_EQ(c.reason.rfind("no end of the first turn", 0), 0u) << c.reason;
 }
 
-TEST(SpinCalibrationCsv, WritesOneRowPerTemplateWithItsRegion) {
-  SpinCalibration c;
-  c.min_score = {kInf, 0.25};
-  c.detection_score = {kInf, 0.25};
-  c.filtered_score = {std::numeric_limits<double>::quiet_NaN(), 0.25};
-  c.region = {SpinRegion::kUnscored, SpinRegion::kNovel};
-  EXPECT_EQ(SpinCalibrationCsv(c),
-            "j,min_score,detection_score,filtered_score,region\n"
-            "0,inf,inf,nan,unscored\n"
-            "1,0.25,0.25,0.25,novel\n");
-}
-
 }  // namespace
 }  // namespace wb

@@ -1,0 +1,49 @@
+#pragma once
+
+// Calibrating place recognition on a recording of two full turns on the spot
+// (`whiskerbench simulate --place P`): the second seed paper's behaviour
+// (shared/seeds/002, section III, eqs 1-9) on the raw fields of one whisker
+// configuration. The robot knows when it starts turning (it commands it);
+// when each turn ends it finds from the difference scores alone
+// (slam/place_recognition.h CalibrateFromSpins), never from odometry. The
+// ground truth is read only to report how far the robot had really turned at
+// the detected ends.
+//
+// Outputs in the output folder: scores.csv (per template: time, true turn,
+// the scores and the region), scores.png (the curve, like the paper's Figs 4
+// and 12) and calibration.json (written last).
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "slam/place_recognition.h"
+
+namespace wb {
+
+struct PlaceCalibrationOptions {
+  std::string configuration = "S2";  // the whiskers whose readings make the templates
+  SuperTemplateOptions templates;
+  SpinCalibrationOptions spin;
+};
+
+struct PlaceCalibrationResult {
+  SpinCalibration calibration;
+  double turn_start_s = 0.0;            // end of the track's standstill, on the dataset's time base
+  std::vector<double> template_time_s;  // per template
+  // Heading the robot had really turned since turn_start_s at each template
+  // (ground truth, unwrapped), and at the detected turn ends (NaN if none).
+  std::vector<double> true_turn_deg;
+  double first_turn_end_true_deg = 0.0;
+  double second_turn_end_true_deg = 0.0;
+  nlohmann::json json;  // the content of calibration.json
+};
+
+// Throws std::runtime_error / std::invalid_argument with a clear message for a
+// bad dataset, configuration or output folder, or a recording that ends
+// before the turning starts. `output_dir` empty: no files.
+PlaceCalibrationResult CalibratePlace(const std::string& dataset_path, const PlaceCalibrationOptions& options,
+                                      const std::string& output_dir);
+
+}  // namespace wb

@@ -1,5 +1,6 @@
 add_executable(whiskerbench
   whiskerbench.cc
+  calibrate_command.cc
   dataset_cache.cc
   json_argument.cc
   render_command.cc

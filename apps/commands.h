@@ -12,5 +12,6 @@ void AddTracksCommand(CLI::App& app);
 void AddReplayCommand(CLI::App& app);
 void AddStudyCommand(CLI::App& app);
 void AddRenderCommand(CLI::App& app);
+void AddCalibrateCommand(CLI::App& app);
 
 }  // namespace wb

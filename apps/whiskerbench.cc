@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   wb::AddReplayCommand(app);
   wb::AddStudyCommand(app);
   wb::AddRenderCommand(app);
+  wb::AddCalibrateCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

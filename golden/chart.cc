@@ -176,13 +176,7 @@ Image RenderLoopErrorChart(const std::vector<ChartSeries>& series, const ChartOp
                  series[k].rgb, &canvas);
     }, &canvas);
   }
-  if (!options.title.empty()) {
-    // Not clamped to the margin like DrawTitle, so existing charts keep their pixels: a
-    // title wider than the plot starts left of it, perhaps off the image.
-    const int title_scale = internal::TitleScale(s);
-    canvas.DrawText(internal::CentredLeftPx(plot, options.title, title_scale), options.margin_px,
-                    title_scale, options.title, internal::kTextRgb);
-  }
+  if (!options.title.empty()) internal::DrawTitle(options.title, plot, options.margin_px, options.margin_px, s, &canvas);
 
   const std::unique_ptr<Renderer> renderer =
       CreateOffscreenRenderer(options.width_px, options.height_px);

@@ -5,6 +5,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_S
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/data/thesis_results.json WB_THESIS_RESULTS_JSON)
 configure_file(thesis_reference.cc.in ${CMAKE_CURRENT_BINARY_DIR}/thesis_reference.cc @ONLY)
 add_library(wb_replay
+  calibration_study.cc
   cdr.cc
   dataset_reader.cc
   dataset_writer.cc
@@ -12,6 +13,7 @@ add_library(wb_replay
   mcap_reader.cc
   mcap_writer.cc
   metrics.cc
+  place_calibration.cc
   replay_run.cc
   run_snapshot.cc
   ros_messages.cc

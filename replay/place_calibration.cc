@@ -156,8 +156,10 @@ PlaceCalibrationResult CalibratePlace(const std::string& dataset_path, const Pla
   if (!output_dir.empty()) {
     MakeDirectories(output_dir);
     WriteFileAtomically(output_dir + "/scores.csv", ScoresCsv(result));
-    WritePng(output_dir + "/scores.png", ScoresChart(result, header.track + " (seed " + std::to_string(header.seed) +
-                                                                 "), " + options.configuration));
+    const std::string title = !options.chart_title.empty()
+                                  ? options.chart_title
+                                  : header.track + " (seed " + std::to_string(header.seed) + "), " + options.configuration;
+    WritePng(output_dir + "/scores.png", ScoresChart(result, title));
     WriteFileAtomically(output_dir + "/calibration.json", j.dump(2) + "\n");
   }
   return result;

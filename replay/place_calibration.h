@@ -26,6 +26,7 @@ struct PlaceCalibrationOptions {
   std::string configuration = "S2";  // the whiskers whose readings make the templates
   SuperTemplateOptions templates;
   SpinCalibrationOptions spin;
+  std::string chart_title;  // of scores.png; empty: the dataset's track, seed and the configuration
 };
 
 struct PlaceCalibrationResult {

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "apps/simulation_dataset.h"
+#include "robot_model/calibration_places.h"
 #include "replay/dataset_reader.h"
 #include "replay/file_util.h"
 #include "whiskerbench/version.h"
@@ -22,6 +23,7 @@ extern "C" void OnChildInterrupt(int) { g_child_interrupted = 1; }
 std::string Library() { return std::string("whiskerbench ") + WHISKERBENCH_VERSION; }
 
 SimulationOptions OptionsFor(const DatasetKey& key) {
+  if (!key.place.empty()) return CalibrationSpinOptions(FindCalibrationPlace(key.place), key.seed);
   SimulationOptions options;
   options.track.name = key.track;
   options.track.loops = key.loops;

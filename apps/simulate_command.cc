@@ -38,6 +38,7 @@ void RunSimulate(SimulateArgs& args) {
     spin.sensor_rate_hz = given.sensor_rate_hz;
     spin.arena.floor = given.arena.floor;
     spin.max_duration_s = given.max_duration_s;
+    spin.robot.mast.friction = given.robot.mast.friction;
     args.options = spin;
   }
   SimulationOptions& options = args.options;
@@ -121,6 +122,11 @@ void AddSimulateCommand(CLI::App& app) {
                   "and --loops")
       ->excludes(cmd->get_option("--track"))
       ->excludes(cmd->get_option("--loops"));
+  cmd->add_option("--mast-friction", args->options.robot.mast.friction,
+                  "Friction coefficient of the mast tips (0: RM3_gazebo's frictionless masts; Bullet multiplies it "
+                  "by the obstacle's)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   cmd->add_option("--mast-faults", args->mast_faults,
                   "Mechanical mast faults to simulate: kind:whisker@start_s,... with kind broken (the spring is "
                   "gone: the mast hangs loose) or stuck (the hinge is seized); recorded in the dataset");

@@ -1,11 +1,14 @@
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
 #include "apps/commands.h"
 #include "apps/dataset_cache.h"
 #include "apps/json_argument.h"
+#include "replay/calibration_study.h"
 #include "replay/study.h"
+#include "robot_model/whisker_configurations.h"
 
 namespace wb {
 
@@ -15,11 +18,65 @@ struct StudyArgs {
   std::string phase = "1";
   StudyOptions options;
   std::string estimator_parameters;
+  std::vector<std::string> places;  // calibration phase
   bool resimulate = false;
   bool quiet = false;
 };
 
+// `--phase calibration`: replay/calibration_study.h.
+void RunCalibrationStudyCommand(StudyArgs& args) {
+  const StudyOptions& given = args.options;
+  CalibrationStudyOptions options;
+  options.seed = given.seed;
+  if (given.configurations.size() > 1) throw std::invalid_argument("the calibration study runs one configuration");
+  if (!given.configurations.empty()) options.configuration = given.configurations.front();
+  ParseWhiskerConfiguration(options.configuration);  // a bad name fails before any simulation
+  if (!given.tracks.empty()) options.tracks = given.tracks;
+  if (given.loops != 0) options.loops = given.loops;
+  options.places = args.places;
+  options.jobs = given.jobs;
+  options.output_dir = given.output_dir;
+  options.replay = given.replay;
+  if (!args.estimator_parameters.empty()) {
+    options.replay.estimator_parameters = ReadJsonObjectArgument(args.estimator_parameters, "--slam-params");
+  }
+  const std::vector<DatasetKey> keys = CalibrationStudyDatasets(options);
+  const auto start = std::chrono::steady_clock::now();
+  DatasetCacheOptions cache;
+  cache.dir = options.output_dir + "/datasets";
+  cache.jobs = options.jobs;
+  cache.resimulate = args.resimulate;
+  cache.quiet = args.quiet;
+  const std::map<DatasetKey, std::string> datasets = EnsureDatasets(keys, cache);
+  const nlohmann::json study = RunCalibrationStudy(options, datasets, [&](int done, int total) {
+    if (args.quiet) return;
+    std::fprintf(stderr, "\rcalibrations and replays %d of %d", done, total);
+    std::fflush(stderr);
+  });
+  if (!args.quiet) std::fprintf(stderr, "\n");
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("%-6s %-8s %12s %10s %8s\n", "place", "kind", "threshold", "confidence", "flagged");
+  for (const nlohmann::json& p : study["places"]) {
+    const double threshold = p["s_thresh"].is_number() ? p["s_thresh"].get<double>() : std::nan("");
+    const double confidence = p["confidence"].is_number() ? p["confidence"].get<double>() : std::nan("");
+    std::printf("%-6s %-8s %12.5g %10.3g %8s\n", p["place"].get<std::string>().c_str(),
+                p["kind"].get<std::string>().c_str(), threshold, confidence, p["failed"].get<bool>() ? "yes" : "no");
+  }
+  std::printf("\n%-8s %-16s %12s %12s %19s\n", "track", "threshold", "odom_rmse_m", "est_rmse_m", "loops acc/rej/false");
+  for (const nlohmann::json& r : study["runs"]) {
+    std::printf("%-8s %-16s %12.3f %12.3f %9d/%d/%d\n", r["track"].get<std::string>().c_str(),
+                r["case"].get<std::string>().c_str(), r["odom_rmse_m"].get<double>(), r["est_rmse_m"].get<double>(),
+                r["accepted"].get<int>(), r["rejected"].get<int>(), r["false"].get<int>());
+  }
+  std::printf("report       %s/calibration/report.md\nwall time    %.1f s with %d job(s)\n", options.output_dir.c_str(),
+              wall_s, options.jobs);
+}
+
 void RunStudyCommand(StudyArgs& args) {
+  if (args.phase == "calibration") {
+    RunCalibrationStudyCommand(args);
+    return;
+  }
   StudyOptions& options = args.options;
   options.phase = ParseStudyPhase(args.phase);
   if (!args.estimator_parameters.empty()) {
@@ -73,14 +130,17 @@ void AddStudyCommand(CLI::App& app) {
       "study", "Run the thesis study protocol (phase 1, phase 2 or the final test) and report it beside the thesis");
   cmd->add_option("--phase", args->phase,
                   "1: 16 configurations x 4 tracks x 3 loops; 2: the best 4 x 5 seeds; final: the best x 5 loops; "
-                  "faults: S2 with 0, 4, 8, 16 faulty whiskers and a lost array")
-      ->check(CLI::IsMember({"1", "2", "final", "faults"}))
+                  "faults: S2 with 0, 4, 8, 16 faulty whiskers, a lost array and 8 faulty masts; calibration: place "
+                  "recognition calibrated at 8 places and used to gate SLAM's loop closures (docs/place_recognition.md)")
+      ->check(CLI::IsMember({"1", "2", "final", "faults", "calibration"}))
       ->capture_default_str();
   cmd->add_option("--seed", args->options.seed, "Dataset seed (phase 2 uses S, S+1, ...)")->capture_default_str();
   cmd->add_option("--tracks", args->options.tracks, "Tracks (default: line, u_shape, circle, eight; final adds random)")
       ->delimiter(',');
   cmd->add_option("--configs", args->options.configurations,
                   "Whisker configurations (default: the phase's; see docs/study.md)")
+      ->delimiter(',');
+  cmd->add_option("--places", args->places, "Calibration phase: places to calibrate at (default: all eight)")
       ->delimiter(',');
   cmd->add_option("--estimators", args->options.estimators, "Estimators to compare: odometry, thesis, core")
       ->delimiter(',')

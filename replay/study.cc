@@ -1,19 +1,17 @@
 #include "replay/study.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <fstream>
 #include <mutex>
 #include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 #include <tuple>
 
 #include "replay/file_util.h"
+#include "replay/internal/parallel_for.h"
 #include "replay/metrics.h"
 #include "replay/run_snapshot.h"
 #include "golden/png_io.h"
@@ -537,10 +535,12 @@ std::string StudyPhaseName(StudyPhase phase) {
 }
 
 bool DatasetKey::operator<(const DatasetKey& other) const {
-  return std::tie(track, loops, seed, mast_faults) < std::tie(other.track, other.loops, other.seed, other.mast_faults);
+  return std::tie(track, loops, seed, mast_faults, place) <
+         std::tie(other.track, other.loops, other.seed, other.mast_faults, other.place);
 }
 
 std::string DatasetFileName(const DatasetKey& key) {
+  if (!key.place.empty()) return "spin_" + key.place + "_seed" + std::to_string(key.seed) + ".mcap";
   std::string name = key.track + "_" + std::to_string(key.loops) + "loops_seed" + std::to_string(key.seed);
   if (!key.mast_faults.empty()) {
     // The spec itself is too long for a file name; it is in the recording and in study.json.
@@ -619,7 +619,7 @@ StudyPlan PlanStudy(const StudyOptions& options) {
   if (options.jobs < 1) throw std::invalid_argument("jobs must be at least 1");
   for (int i = 0; i < seeds; ++i) plan.seeds.push_back(options.seed + static_cast<uint64_t>(i));
   for (const std::string& t : plan.tracks) {
-    for (uint64_t s : plan.seeds) plan.datasets.push_back({t, plan.loops, s, ""});
+    for (uint64_t s : plan.seeds) plan.datasets.push_back({t, plan.loops, s, "", ""});
   }
   plan.fault_cases.push_back({"none", SensorFaultPlan{}, ""});
   if (options.phase == StudyPhase::kFaults) {
@@ -646,7 +646,7 @@ StudyPlan PlanStudy(const StudyOptions& options) {
       plan.fault_cases.push_back({std::to_string(kFaultStudyMasts) + " masts", SensorFaultPlan{},
                                   SensorFaultPlanSpec(masts)});
       for (const std::string& t : plan.tracks) {
-        for (uint64_t s : plan.seeds) plan.datasets.push_back({t, plan.loops, s, plan.fault_cases.back().mast_faults});
+        for (uint64_t s : plan.seeds) plan.datasets.push_back({t, plan.loops, s, plan.fault_cases.back().mast_faults, ""});
       }
     }
   }
@@ -737,55 +737,37 @@ nlohmann::json RunStudy(const StudyOptions& options, const StudyPlan& plan,
   MakeDirectories(phase_dir + "/runs");
   for (const std::string& t : plan.tracks) MakeDirectories(phase_dir + "/runs/" + t);
 
-  // Each worker takes the next cell; results land in their cell's slot, so
-  // study.json is the same whatever the number of jobs.
+  // Results land in their cell's slot, so study.json is the same whatever the number of jobs.
   std::vector<nlohmann::json> results(cells.size());
-  std::atomic<size_t> next{0};
-  std::atomic<bool> failed{false};
   std::mutex mutex;
-  std::exception_ptr first_error;
   int done = 0, reused = 0;
-  auto work = [&] {
-    for (size_t i = next++; i < cells.size() && !failed; i = next++) {
-      try {
-        const Cell& cell = cells[i];
-        ReplayOptions replay = options.replay;
-        replay.configuration = cell.configuration;
-        replay.estimator = cell.estimator;
-        if (cell.estimator == "odometry") replay.estimator_parameters = nlohmann::json::object();
-        const FaultCase& fault_case = plan.fault_cases[cell.fault_case];
-        replay.faults = fault_case.replay_faults;
-        const DatasetKey key{cell.track, plan.loops, cell.seed, fault_case.mast_faults};
-        const std::string run_dir = phase_dir + "/" + RunFolder(cell);
-        const nlohmann::json cell_key = CellKey(replay, dataset_sha256.at(key));
-        bool cached = false;
-        const std::optional<nlohmann::json> previous =
-            options.reuse_results ? CachedResult(run_dir, cell_key) : std::nullopt;
-        if (previous) {
-          results[i] = RunRecord(cell, plan.loops, *previous);
-          cached = true;
-        } else {
-          const ReplayResult result = RunReplay(dataset_paths.at(key), replay, run_dir);
-          results[i] = RunRecord(cell, plan.loops, result.json);
-          WriteFileAtomically(run_dir + "/cell.json", cell_key.dump(2) + "\n");
-        }
-        std::lock_guard<std::mutex> lock(mutex);
-        ++done;
-        reused += cached;
-        if (on_progress) on_progress(done, static_cast<int>(cells.size()), reused);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!first_error) first_error = std::current_exception();
-        failed = true;
-      }
+  internal::ParallelFor(cells.size(), options.jobs, [&](size_t i) {
+    const Cell& cell = cells[i];
+    ReplayOptions replay = options.replay;
+    replay.configuration = cell.configuration;
+    replay.estimator = cell.estimator;
+    if (cell.estimator == "odometry") replay.estimator_parameters = nlohmann::json::object();
+    const FaultCase& fault_case = plan.fault_cases[cell.fault_case];
+    replay.faults = fault_case.replay_faults;
+    const DatasetKey key{cell.track, plan.loops, cell.seed, fault_case.mast_faults, ""};
+    const std::string run_dir = phase_dir + "/" + RunFolder(cell);
+    const nlohmann::json cell_key = CellKey(replay, dataset_sha256.at(key));
+    bool cached = false;
+    const std::optional<nlohmann::json> previous =
+        options.reuse_results ? CachedResult(run_dir, cell_key) : std::nullopt;
+    if (previous) {
+      results[i] = RunRecord(cell, plan.loops, *previous);
+      cached = true;
+    } else {
+      const ReplayResult result = RunReplay(dataset_paths.at(key), replay, run_dir);
+      results[i] = RunRecord(cell, plan.loops, result.json);
+      WriteFileAtomically(run_dir + "/cell.json", cell_key.dump(2) + "\n");
     }
-  };
-  std::vector<std::thread> workers;
-  const int jobs = std::min<int>(options.jobs, static_cast<int>(cells.size()));
-  for (int j = 1; j < jobs; ++j) workers.emplace_back(work);
-  work();
-  for (std::thread& w : workers) w.join();
-  if (first_error) std::rethrow_exception(first_error);
+    std::lock_guard<std::mutex> lock(mutex);
+    ++done;
+    reused += cached;
+    if (on_progress) on_progress(done, static_cast<int>(cells.size()), reused);
+  });
 
   nlohmann::json study;
   study["whiskerbench_version"] = WHISKERBENCH_VERSION;

@@ -64,9 +64,12 @@ struct DatasetKey {
   uint64_t seed = 0;
   // Broken and stuck masts to simulate (SensorFaultPlanSpec); "" = a healthy robot.
   std::string mast_faults;
+  // A calibration spin at this place (robot_model/calibration_places.h; track
+  // "spin", 1 loop); "" = the track as named.
+  std::string place;
   bool operator<(const DatasetKey& other) const;
 };
-// "<track>_<loops>loops_seed<seed>.mcap"; with faulty masts
+// "<track>_<loops>loops_seed<seed>.mcap"; a calibration spin "spin_<place>_seed<seed>.mcap"; with faulty masts
 // "<track>_<loops>loops_seed<seed>_<n>masts_<10 hex of the spec's SHA-256>.mcap"
 std::string DatasetFileName(const DatasetKey& key);
 

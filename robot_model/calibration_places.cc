@@ -14,31 +14,36 @@ constexpr double kIntruderArrives_s = 31.0;
 constexpr double kIntruderLeaves_s = 35.0;
 constexpr double kIntruderOut_s = 37.0;
 
-// A 0.2 m box slid in from 1 m away to `(x_m, y_m)` and back out.
+// A 0.2 m box slid in from 1 m away (on the side away from the
+// place's box) to `(x_m, y_m)` and back out.
 MovingObstacle Intruder(double x_m, double y_m) {
   MovingObstacle m;
   m.kind = ObstacleKind::kBox20x20x8;
-  m.path = {{kIntruderIn_s, x_m - 1.0, y_m},
+  m.path = {{kIntruderIn_s, x_m + 1.0, y_m},
             {kIntruderArrives_s, x_m, y_m},
             {kIntruderLeaves_s, x_m, y_m},
-            {kIntruderOut_s, x_m - 1.0, y_m}};
+            {kIntruderOut_s, x_m + 1.0, y_m}};
   return m;
 }
 
 }  // namespace
 
 const std::vector<CalibrationPlace>& CalibrationPlaces() {
-  // Box positions from ThesisArenaLayout (physics/arena.cc). Off-centre by
-  // (6, 4) cm the 0.2 m box reaches 0.21 m from the spin centre, inside the
-  // screws' free circle of 0.227 m; the 0.3 m box (half-diagonal 0.18 m) by 3 cm.
-  // Each place's neighbours are more than the chassis corner radius (0.62 m) away.
+  // Box positions from ThesisArenaLayout (physics/arena.cc). The spin centre
+  // lies 4.5 cm inside one edge of the box: every mast then leaves the box
+  // top once a turn (the innermost masts circle at 5.3 cm), so none rides on
+  // it all along, where a frictionless tip (MastOptions::friction) has no
+  // preferred direction and its reading wanders from turn to turn. The far
+  // corners stay inside the screws' free circle of 0.227 m (0.2 m box: 0.184 m;
+  // 0.3 m box: 0.216 m). Each place's neighbours are beyond the chassis corner
+  // radius (0.62 m). Intruders come to the open side, 0.17 m from the centre.
   static const std::vector<CalibrationPlace> places = {
-      {"B1", "bricks", "off-centre over the 0.2 m box on the loop's top straight", {1.26, 0.04, 0.0}, {}, true},
-      {"B2", "bricks", "off-centre over the 0.3 m box on the line track", {1.63, 1.02, 0.0}, {}, true},
+      {"B1", "bricks", "over an edge of the 0.2 m box on the loop's top straight", {1.255, 0.0, 0.0}, {}, true},
+      {"B2", "bricks", "over a long edge of the 0.3 m box on the line track", {1.6, 1.075, 0.0}, {}, true},
       {"S1", "spoiled", "over the 0.2 m box on the line track; a box slides in during the second turn",
-       {2.86, 1.06, 0.0}, {Intruder(2.58, 1.02)}, false},
+       {2.855, 1.02, 0.0}, {Intruder(3.025, 1.02)}, false},
       {"S2", "spoiled", "over the 0.2 m box on the loop's bottom straight; a box slides in during the second turn",
-       {2.26, -3.46, 0.0}, {Intruder(1.98, -3.50)}, false},
+       {2.255, -3.5, 0.0}, {Intruder(2.425, -3.5)}, false},
       {"W1", "wall", "0.7 m from the 0.4 m tall wall left of the line track", {0.8, 0.765, 0.0}, {}, false},
       {"W2", "wall", "0.7 m from the wall inside the loop's left straight", {0.32, -2.0, 0.0}, {}, false},
       {"F1", "floor", "bare floor beyond the eight's left circle", {-3.0, -3.5, 0.0}, {}, false},

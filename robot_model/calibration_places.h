@@ -5,11 +5,11 @@
 // seed paper's experiment at eight places of an office and a car park
 // (shared/seeds/002, sections IV-V). docs/place_recognition.md draws them.
 //
-//   bricks    spin centred a few centimetres off a 0.2 m (or 0.3 m) box of the
-//             layout: the bottom whiskers sweep over it, and the offset makes
-//             the scene differ all the way round (centred, a square box would
-//             look the same every 90 deg). The box must stay inside the circle
-//             the screws leave free (0.227 m, the inner screw gap / 2).
+//   bricks    spin centred just inside an edge of a 0.2 m (or 0.3 m) box of
+//             the layout: the bottom whiskers sweep over it, and the offset
+//             makes the scene differ all the way round (centred, a square box
+//             would look the same every 90 deg). The box must stay inside the
+//             circle the screws leave free (0.227 m, the inner screw gap / 2).
 //   wall      0.7 m from a wall: the chassis corners (0.62 m) clear it, and so
 //             the side whiskers (0.525 m) cannot reach it either: for whiskers
 //             this is as featureless as

@@ -201,6 +201,7 @@ nlohmann::json SimulationOptionsToJson(const SimulationOptions& o) {
     j["arena"]["moving_obstacles"] = moving;
   }
   if (!o.mast_faults.faults.empty()) j["mast_faults"] = SensorFaultPlanSpec(o.mast_faults);
+  if (o.robot.mast.friction != MastOptions{}.friction) j["whisker"]["friction"] = o.robot.mast.friction;
   return j;
 }
 

@@ -7,9 +7,8 @@ add_test(NAME cli.fewer_than_one_loop_is_rejected
          COMMAND ${expect_failure} "loops must be at least 1" $<TARGET_FILE:whiskerbench> simulate --loops 0 -o ${CMAKE_CURRENT_BINARY_DIR}/never.mcap)
 add_test(NAME cli.unwritable_output_is_rejected
          COMMAND ${expect_failure} "cannot create '/nonexistent-dir/out.mcap" $<TARGET_FILE:whiskerbench> simulate --duration 1 -o /nonexistent-dir/out.mcap)
-add_test(NAME cli.every_subcommand_has_help COMMAND $<TARGET_FILE:whiskerbench> simulate --help)
 set_tests_properties(cli.unknown_track_is_rejected cli.fewer_than_one_loop_is_rejected cli.unwritable_output_is_rejected
-                     cli.every_subcommand_has_help PROPERTIES LABELS unit)
+                     PROPERTIES LABELS unit)
 
 set(simulated ${CMAKE_CURRENT_BINARY_DIR}/simulated_line.mcap)
 add_test(NAME cli.simulate_writes_a_dataset
@@ -57,3 +56,18 @@ set_tests_properties(cli.render_rejects_a_folder_that_is_not_a_run PROPERTIES LA
 add_test(NAME cli.killing_simulate_or_study_leaves_no_truncated_output_and_the_study_resumes
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_leaves_no_truncated_output.sh $<TARGET_FILE:whiskerbench> ${CMAKE_CURRENT_BINARY_DIR}/kill)
 set_tests_properties(cli.killing_simulate_or_study_leaves_no_truncated_output_and_the_study_resumes PROPERTIES LABELS integration)
+add_test(NAME cli.calibrate_rejects_a_file_that_is_not_a_dataset
+         COMMAND ${expect_failure} "McapReader" $<TARGET_FILE:whiskerbench> calibrate ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.sh -o ${CMAKE_CURRENT_BINARY_DIR}/never)
+add_test(NAME cli.calibration_study_rejects_an_unknown_place
+         COMMAND ${expect_failure} "unknown calibration place 'X9': expected one of B1, B2, S1, S2, W1, W2, F1, F2" $<TARGET_FILE:whiskerbench> study --phase calibration --places B1,X9 -o ${CMAKE_CURRENT_BINARY_DIR}/never)
+add_test(NAME cli.simulate_rejects_a_unit_fault_as_a_mast_fault
+         COMMAND ${expect_failure} "'frozen' is a fault of the Hall unit; expected broken or stuck" $<TARGET_FILE:whiskerbench> simulate --mast-faults frozen:3 -o ${CMAKE_CURRENT_BINARY_DIR}/never.mcap)
+add_test(NAME cli.replay_rejects_a_mast_fault_it_cannot_inject
+         COMMAND ${expect_failure} "is a mechanical mast fault: record it with" $<TARGET_FILE:whiskerbench> replay ${simulated} --faults broken:3 -o ${CMAKE_CURRENT_BINARY_DIR}/never)
+set_tests_properties(cli.calibrate_rejects_a_file_that_is_not_a_dataset cli.calibration_study_rejects_an_unknown_place
+                     cli.simulate_rejects_a_unit_fault_as_a_mast_fault PROPERTIES LABELS unit)
+set_tests_properties(cli.replay_rejects_a_mast_fault_it_cannot_inject PROPERTIES FIXTURES_REQUIRED simulated_dataset LABELS unit)
+foreach(subcommand simulate tracks replay study render calibrate)
+  add_test(NAME cli.${subcommand}_has_help COMMAND $<TARGET_FILE:whiskerbench> ${subcommand} --help)
+  set_tests_properties(cli.${subcommand}_has_help PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "Usage")
+endforeach()

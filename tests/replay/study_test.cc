@@ -4,6 +4,7 @@
 
 #include <fstream>
 
+#include "replay/calibration_study.h"
 #include "robot_model/whisker_configurations.h"
 
 #include "tests/replay/per_test_directory.h"
@@ -89,12 +90,13 @@ TEST_F(StudyPlanTest, TheFaultStudyRunsS2WithNoneFourEightSixteenFaultyWhiskersA
   EXPECT_NE(DatasetFileName(plan.datasets.back()), DatasetFileName(plan.datasets.front()));
 }
 
-TEST(DatasetFileNameTest, NamesARecordingWithFaultyMastsByTheirCountAndAHashOfTheirSpec) {
-  EXPECT_EQ(DatasetFileName({"circle", 3, 1, ""}), "circle_3loops_seed1.mcap");
-  const std::string masts = DatasetFileName({"circle", 3, 1, "broken:12@30.5,stuck:40@10"});
+TEST(DatasetFileNameTest, NamesARecordingByTrackLoopsAndSeedAndByItsFaultyMastsOrItsCalibrationPlace) {
+  EXPECT_EQ(DatasetFileName({"circle", 3, 1, "", ""}), "circle_3loops_seed1.mcap");
+  const std::string masts = DatasetFileName({"circle", 3, 1, "broken:12@30.5,stuck:40@10", ""});
   EXPECT_EQ(masts.rfind("circle_3loops_seed1_2masts_", 0), 0u) << masts;
   EXPECT_EQ(masts.size(), std::string("circle_3loops_seed1_2masts_0123456789.mcap").size()) << masts;
-  EXPECT_NE(masts, DatasetFileName({"circle", 3, 1, "broken:12@30.5,stuck:40@11"}));
+  EXPECT_NE(masts, DatasetFileName({"circle", 3, 1, "broken:12@30.5,stuck:40@11", ""}));
+  EXPECT_EQ(DatasetFileName({"spin", 1, 2, "", "B1"}), "spin_B1_seed2.mcap");
 }
 
 TEST_F(StudyPlanTest, RejectsAnUnknownTrackConfigurationOrEstimatorBeforeAnyWork) {
@@ -144,6 +146,16 @@ TEST(RankConfigurations, PlacesPerTrackByDifferenceThenOrdersByAveragePlace) {
   EXPECT_EQ(ranked[2].configuration, "N3");  // line 2, circle 3: average 2.5
   EXPECT_DOUBLE_EQ(ranked[2].difference_pct.at("line"), 30.0);
   EXPECT_DOUBLE_EQ(ranked[2].average_place, 2.5);
+}
+
+TEST(CalibrationStudyTest, RecordsOneSpinPerPlaceAndEachTrackOnceAndRejectsAnUnknownPlace) {
+  CalibrationStudyOptions options;
+  const std::vector<DatasetKey> keys = CalibrationStudyDatasets(options);
+  ASSERT_EQ(keys.size(), 8u + 2u);
+  EXPECT_EQ(DatasetFileName(keys.front()), "spin_B1_seed1.mcap");
+  EXPECT_EQ(DatasetFileName(keys.back()), "random_3loops_seed1.mcap");
+  options.places = {"B1", "X9"};
+  EXPECT_THROW(CalibrationStudyDatasets(options), std::invalid_argument);
 }
 
 }  // namespace

@@ -128,7 +128,9 @@ TEST(ArenaClearance, CalibrationSpinsClearEveryObstacleAndOnlyBrickPlacesHaveABo
     EXPECT_EQ(under_whiskers.size(), bricks ? 1u : 0u) << place.name;
     // Side whisker tips reach 0.59 m from the centre, the chassis corners 0.62 m,
     // which ExpectClearOfObstacles keeps off every wall: no place has a wall in reach.
-    if (place.kind == "wall") EXPECT_LT(nearest_wall_m, 0.8) << place.name;
+    if (place.kind == "wall") {
+      EXPECT_LT(nearest_wall_m, 0.8) << place.name;
+    }
     EXPECT_EQ(place.moving_obstacles.empty(), place.kind != "spoiled") << place.name;
   }
 }

@@ -91,7 +91,7 @@ PlaceCalibrationResult CalibratePlace(const std::string& dataset_path, const Pla
   SuperTemplateBuilder builder(options.templates);
   std::vector<SuperTemplate> templates;
   // The behaviour starts after the track's standstill (tracks.h settle_s): the
-  // robot knows when it starts turning, as it commands it. (Not the first
+  // robot knows when it starts turning, as it commands it, and when it stops. (Not the first
   // screw command: at a brick place the follower already corrects the push of
   // the deflected masts while standing.)
   double settle_s = TrackOptions{}.settle_s;
@@ -102,7 +102,9 @@ PlaceCalibrationResult CalibratePlace(const std::string& dataset_path, const Pla
   result.turn_start_s = settle_s;
   bool turning = false;
   double previous_yaw = 0.0, turned_rad = 0.0;
+  double last_stamp_s = 0.0;
   reader.ForEachFrame([&](const SimFrame& frame) {
+    last_stamp_s = frame.stamp_ns * 1e-9;
     if (!turning) {
       if (frame.stamp_ns * 1e-9 < settle_s - 1e-9) return;
       turning = true;
@@ -123,6 +125,14 @@ PlaceCalibrationResult CalibratePlace(const std::string& dataset_path, const Pla
   if (!turning) {
     throw std::runtime_error("dataset '" + dataset_path + "' ends before the turning starts at " +
                              std::to_string(settle_s) + " s");
+  }
+  // And it ends before the closing standstill: standing, every template
+  // repeats the one before, which the detector would take for a turn's end.
+  const double turn_end_s = last_stamp_s - settle_s;
+  while (templates.size() > 1 && result.template_time_s.back() > turn_end_s + 1e-9) {
+    templates.pop_back();
+    result.template_time_s.pop_back();
+    result.true_turn_deg.pop_back();
   }
 
   result.calibration = CalibrateFromSpins(templates, options.spin);

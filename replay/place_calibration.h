@@ -3,7 +3,9 @@
 // Calibrating place recognition on a recording of two full turns on the spot
 // (`whiskerbench simulate --place P`): the second seed paper's behaviour
 // (shared/seeds/002, section III, eqs 1-9) on the raw fields of one whisker
-// configuration. The robot knows when it starts turning (it commands it);
+// configuration, one template per frame while the robot turns (after the
+// track's opening standstill, before its closing one). The robot knows when
+// it starts and stops turning (it commands it);
 // when each turn ends it finds from the difference scores alone
 // (slam/place_recognition.h CalibrateFromSpins), never from odometry. The
 // ground truth is read only to report how far the robot had really turned at

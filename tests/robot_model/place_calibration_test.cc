@@ -42,6 +42,7 @@ TEST(PlaceCalibration, OnBareFloorTheWhiskersFeelNothingAndTheCalibrationIsFlagg
   ASSERT_EQ(r.template_time_s.size(), r.calibration.min_score.size());
   EXPECT_NEAR(r.template_time_s.front(), 2.0, 1e-9);
   EXPECT_NEAR(r.true_turn_deg.back(), 720.0, 10.0);
+  EXPECT_NEAR(r.template_time_s.back(), r.template_time_s.front() + 42.9, 0.1);  // 4 pi at 0.3 rad/s, 1 s ramps
 
   std::ifstream csv(out + "/scores.csv");
   std::string line;

@@ -23,6 +23,17 @@ struct StudyArgs {
   bool quiet = false;
 };
 
+// The study's recordings under <output_dir>/datasets, simulated where missing or stale.
+std::map<DatasetKey, std::string> RecordDatasets(const std::vector<DatasetKey>& keys, const std::string& output_dir,
+                                                 int jobs, const StudyArgs& args) {
+  DatasetCacheOptions cache;
+  cache.dir = output_dir + "/datasets";
+  cache.jobs = jobs;
+  cache.resimulate = args.resimulate;
+  cache.quiet = args.quiet;
+  return EnsureDatasets(keys, cache);
+}
+
 // `--phase calibration`: replay/calibration_study.h.
 void RunCalibrationStudyCommand(StudyArgs& args) {
   const StudyOptions& given = args.options;
@@ -42,12 +53,7 @@ void RunCalibrationStudyCommand(StudyArgs& args) {
   }
   const std::vector<DatasetKey> keys = CalibrationStudyDatasets(options);
   const auto start = std::chrono::steady_clock::now();
-  DatasetCacheOptions cache;
-  cache.dir = options.output_dir + "/datasets";
-  cache.jobs = options.jobs;
-  cache.resimulate = args.resimulate;
-  cache.quiet = args.quiet;
-  const std::map<DatasetKey, std::string> datasets = EnsureDatasets(keys, cache);
+  const std::map<DatasetKey, std::string> datasets = RecordDatasets(keys, options.output_dir, options.jobs, args);
   const nlohmann::json study = RunCalibrationStudy(options, datasets, [&](int done, int total) {
     if (args.quiet) return;
     std::fprintf(stderr, "\rcalibrations and replays %d of %d", done, total);
@@ -84,13 +90,8 @@ void RunStudyCommand(StudyArgs& args) {
   }
   const StudyPlan plan = PlanStudy(options);  // a bad grid fails before any simulation
   const auto start = std::chrono::steady_clock::now();
-
-  DatasetCacheOptions cache;
-  cache.dir = options.output_dir + "/datasets";
-  cache.jobs = options.jobs;
-  cache.resimulate = args.resimulate;
-  cache.quiet = args.quiet;
-  const std::map<DatasetKey, std::string> datasets = EnsureDatasets(plan.datasets, cache);
+  const std::map<DatasetKey, std::string> datasets =
+      RecordDatasets(plan.datasets, options.output_dir, options.jobs, args);
 
   int reused = 0;
   const nlohmann::json study = RunStudy(options, plan, datasets, [&](int done, int total, int cached) {

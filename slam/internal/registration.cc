@@ -239,7 +239,8 @@ GicpMatcher::~GicpMatcher() = default;
 
 void GicpMatcher::SetTarget(const Cloud& target_m) {
   impl_->target_size = target_m.size();
-  impl_->gicp.setInputTarget(ToPcl(target_m));
+  // PCL prints an error for an empty target; Align does not use one that small anyway.
+  if (!target_m.empty()) impl_->gicp.setInputTarget(ToPcl(target_m));
 }
 
 GicpResult GicpMatcher::Align(const Cloud& source_m, const Eigen::Isometry3d& T_target_source_guess) {

@@ -30,10 +30,12 @@ MovingObstacle Intruder(double x_m, double y_m) {
 
 const std::vector<CalibrationPlace>& CalibrationPlaces() {
   // Box positions from ThesisArenaLayout (physics/arena.cc). The spin centre
-  // lies 4.5 cm inside one edge of the box: every mast then leaves the box
-  // top once a turn (the innermost masts circle at 5.3 cm), so none rides on
-  // it all along, where a frictionless tip (MastOptions::friction) has no
-  // preferred direction and its reading wanders from turn to turn. The far
+  // lies 4.5 cm inside one edge of the box, so that every mast leaves the box
+  // top once a turn (the innermost masts circle at 5.3 cm): centred, the
+  // masts riding the top all along read what their history left them, as a
+  // frictionless tip (MastOptions::friction) has no preferred direction. The
+  // inner masts' readings still wander from turn to turn (measured,
+  // docs/place_recognition.md), and calibration fails here too. The far
   // corners stay inside the screws' free circle of 0.227 m (0.2 m box: 0.184 m;
   // 0.3 m box: 0.216 m). Each place's neighbours are beyond the chassis corner
   // radius (0.62 m). Intruders come to the open side, 0.17 m from the centre.

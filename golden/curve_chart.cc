@@ -3,13 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <memory>
 #include <stdexcept>
 
 #include "golden/internal/bitmap_font.h"
 #include "golden/internal/canvas.h"
 #include "golden/internal/chart_style.h"
-#include "golden/renderer.h"
 
 namespace wb {
 namespace {
@@ -270,11 +268,7 @@ Image RenderCurveChart(const std::vector<CurveSeries>& series, const CurveChartO
     internal::DrawTitle(options.title, plot, options.margin_px, options.margin_px, s, &canvas);
   }
 
-  const std::unique_ptr<Renderer> renderer =
-      CreateOffscreenRenderer(options.width_px, options.height_px);
-  renderer->Clear(options.background_rgb);
-  renderer->DrawTriangles(canvas.triangles(), PixelView(options.width_px, options.height_px));
-  return renderer->ReadPixels();
+  return internal::RenderCanvas(canvas, options.width_px, options.height_px, options.background_rgb);
 }
 
 }  // namespace wb

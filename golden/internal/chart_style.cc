@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 #include "golden/internal/bitmap_font.h"
+#include "golden/renderer.h"
 
 namespace wb {
 namespace internal {
@@ -115,5 +117,13 @@ void LegendColumn::AddRow(const std::string& label,
   top_px_ += (kLineHeight + row_gap_font_px_) * scale_;
 }
 
+Image RenderCanvas(const Canvas& canvas, int width_px, int height_px, Rgb8 background_rgb) {
+  const std::unique_ptr<Renderer> renderer = CreateOffscreenRenderer(width_px, height_px);
+  renderer->Clear(background_rgb);
+  renderer->DrawTriangles(canvas.triangles(), PixelView(width_px, height_px));
+  return renderer->ReadPixels();
+}
+
 }  // namespace internal
+
 }  // namespace wb

@@ -132,5 +132,9 @@ class LegendColumn {
   int row_gap_font_px_;
 };
 
+// The figure: 'canvas' drawn offscreen over 'background_rgb', in pixels with y down.
+Image RenderCanvas(const Canvas& canvas, int width_px, int height_px, Rgb8 background_rgb);
+
 }  // namespace internal
+
 }  // namespace wb

@@ -47,9 +47,14 @@ std::string Sig(double value) {
   return out.str();
 }
 
-nlohmann::json Number(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); }
+// A number of calibration.json, where null stands for "none" (place_calibration.cc).
 double FromJson(const nlohmann::json& value) {
   return value.is_number() ? value.get<double>() : std::numeric_limits<double>::quiet_NaN();
+}
+
+// How far the robot had really turned at a detected turn end; NaN when none was found.
+double TrueTurnDeg(const nlohmann::json& turn_end) {
+  return turn_end.is_object() ? FromJson(turn_end["true_turn_deg"]) : std::numeric_limits<double>::quiet_NaN();
 }
 
 struct ThresholdCase {
@@ -81,8 +86,8 @@ std::string ReportMarkdown(const nlohmann::json& study, const CalibrationStudyOp
     md << "| " << p["place"].get<std::string>() << " | " << p["kind"].get<std::string>() << " | "
        << Sig(FromJson(p["s_thresh"])) << " | " << Fixed(FromJson(p["confidence"]), 2) << " | "
        << Sig(FromJson(p["min_novel"])) << " | " << Sig(FromJson(p["max_familiar"])) << " | "
-       << Sig(FromJson(p["min_familiar"])) << " | " << Fixed(FromJson(p["first_turn_end_true_deg"]), 1) << " | "
-       << Fixed(FromJson(p["second_turn_end_true_deg"]), 1) << " | " << (flagged ? "yes" : "no") << " | "
+       << Sig(FromJson(p["min_familiar"])) << " | " << Fixed(TrueTurnDeg(p["first_turn_end"]), 1) << " | "
+       << Fixed(TrueTurnDeg(p["second_turn_end"]), 1) << " | " << (flagged ? "yes" : "no") << " | "
        << (expected_flag ? "yes" : "no") << " | " << (flagged == expected_flag ? "as expected" : "**not as expected**")
        << " |\n";
   }
@@ -166,8 +171,6 @@ nlohmann::json RunCalibrationStudy(const CalibrationStudyOptions& options,
     j["kind"] = place.kind;
     j["description"] = place.description;
     j["expect_confident"] = place.expect_confident;
-    j["first_turn_end_true_deg"] = Number(r.first_turn_end_true_deg);
-    j["second_turn_end_true_deg"] = Number(r.second_turn_end_true_deg);
     place_results.push_back(j);
     progress();
   }

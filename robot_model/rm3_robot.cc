@@ -39,7 +39,7 @@ Rm3Robot::Rm3Robot(World& world, const Rm3Options& options, const Eigen::Isometr
   }
   world.AddPreSolveHook([this](btDiscreteDynamicsWorld& w, double dt_s) {
     ApplyScrewForces(w, dt_s);
-    for (auto& mast : masts_) mast->SlideSeizedAnchor();
+    for (WhiskerMast* mast : seized_masts_) mast->SlideSeizedAnchor();
   });
 }
 
@@ -143,7 +143,12 @@ void Rm3Robot::ApplyMastFault(World& world, int whisker, SensorFaultKind kind) {
   WhiskerMast& mast = *masts_[static_cast<size_t>(whisker)];
   switch (kind) {
     case SensorFaultKind::kBrokenMast: mast.Break(world); return;
-    case SensorFaultKind::kStuckMast: mast.Seize(world); return;
+    case SensorFaultKind::kStuckMast:
+      if (std::find(seized_masts_.begin(), seized_masts_.end(), &mast) == seized_masts_.end()) {
+        seized_masts_.push_back(&mast);
+      }
+      mast.Seize(world);
+      return;
     default:
       throw std::invalid_argument("'" + SensorFaultKindName(kind) +
                                   "' is a fault of the Hall unit, not of the mast: inject it at replay (--faults)");

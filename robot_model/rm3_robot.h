@@ -21,6 +21,7 @@
 
 #include <array>
 #include <memory>
+#include <vector>
 
 #include "physics/world.h"
 #include "robot_model/kinematics.h"
@@ -113,6 +114,7 @@ class Rm3Robot {
   std::array<double, kNumScrews> angle_rad_{};
   std::array<WhiskerMount, kNumWhiskers> mounts_;
   std::array<std::unique_ptr<WhiskerMast>, kNumWhiskers> masts_;
+  std::vector<WhiskerMast*> seized_masts_;  // their anchors slide before every step
 };
 
 // Physical screw properties [FR, RR, RL, FL] (physics.md sections 2 and 3.4):

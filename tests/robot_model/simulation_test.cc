@@ -139,7 +139,8 @@ TEST(Simulation, ABrokenSideMastHangsDownFromItsStartTimeAndIsRecordedInTheParam
   EXPECT_NEAR(after_rad, M_PI - 2.15, 0.1);
   EXPECT_LT(healthy_max_rad, 0.02);
   EXPECT_EQ(SimulationOptionsToJson(options)["mast_faults"], "broken:59@1");
-  EXPECT_FALSE(SimulationOptionsToJson(SimulationOptions{}).contains("mast_faults"));
+  const SimulationOptions healthy;
+  EXPECT_FALSE(SimulationOptionsToJson(healthy).contains("mast_faults"));
 }
 
 TEST(Simulation, AUnitFaultAsAMastFaultIsRejected) {

@@ -41,6 +41,7 @@ struct LoopClosureCounts {
   int accepted = 0;
   int rejected = 0;
   int false_accepted = 0;
+  nlohmann::json each = nlohmann::json::array();  // per accepted closure: stamps and error against the truth
 };
 
 LoopClosureCounts ScoreLoopClosures(const std::vector<LoopClosure>& accepted, int rejected,
@@ -59,9 +60,13 @@ LoopClosureCounts ScoreLoopClosures(const std::vector<LoopClosure>& accepted, in
     }
     const Eigen::Isometry3d error = (from->second->inverse() * *to->second).inverse() * c.T_from_to;
     const double rotation_deg = Eigen::AngleAxisd(error.rotation()).angle() * 180.0 / M_PI;
-    if (error.translation().norm() > kFalseLoopTranslation_m || rotation_deg > kFalseLoopRotation_deg) {
-      ++counts.false_accepted;
-    }
+    const bool wrong = error.translation().norm() > kFalseLoopTranslation_m || rotation_deg > kFalseLoopRotation_deg;
+    counts.false_accepted += wrong;
+    counts.each.push_back({{"from_s", c.from_stamp_ns * 1e-9},
+                           {"to_s", c.to_stamp_ns * 1e-9},
+                           {"error_m", error.translation().norm()},
+                           {"error_deg", rotation_deg},
+                           {"false", wrong}});
   }
   return counts;
 }
@@ -376,6 +381,7 @@ ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& opt
   j["loop_closures"] = {{"accepted", closures.accepted},
                         {"rejected", closures.rejected},
                         {"false", closures.false_accepted},
+                        {"each", closures.each},
                         {"false_if_beyond", {{"translation_m", kFalseLoopTranslation_m},
                                              {"rotation_deg", kFalseLoopRotation_deg}}}};
   j["estimator_statistics"] = estimator->Statistics();

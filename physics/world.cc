@@ -102,6 +102,7 @@ btDiscreteDynamicsWorld& World::bullet() { return *dynamics_world_; }
 void World::AddPreSolveHook(PreSolveHook hook) { dynamics_world_->hooks.push_back(std::move(hook)); }
 
 void World::Step() {
+  for (const PreStepHook& hook : pre_step_hooks_) hook();
   dynamics_world_->stepSimulation(static_cast<btScalar>(options_.dt_s), 0);
   ++tick_;
   CheckBodies();

@@ -81,6 +81,13 @@ class World {
   using PreSolveHook = std::function<void(btDiscreteDynamicsWorld&, double dt_s)>;
   void AddPreSolveHook(PreSolveHook hook);
 
+  // Called at the start of every step, before Bullet integrates the applied
+  // forces: the place for forces and torques that act like gravity (an
+  // impulse given in a pre-solve hook instead meets the solver half-way, and
+  // a whisker spring applied so settled 8 % off its static angle).
+  using PreStepHook = std::function<void()>;
+  void AddPreStepHook(PreStepHook hook) { pre_step_hooks_.push_back(std::move(hook)); }
+
   // Takes a body (with the constraints attached to it) out of the simulation
   // and puts it back, keeping its collision group and mask. Used to let whisker
   // masts that cannot touch anything rest with the chassis (whisker_mast.h).
@@ -112,6 +119,7 @@ class World {
   std::vector<std::unique_ptr<btTypedConstraint>> constraints_;
   std::vector<bool> constraint_disables_collisions_;
   std::vector<std::shared_ptr<const void>> kept_data_;
+  std::vector<PreStepHook> pre_step_hooks_;
 };
 
 }  // namespace wb

@@ -136,7 +136,9 @@ std::vector<DatasetKey> CalibrationStudyDatasets(const CalibrationStudyOptions& 
     FindCalibrationPlace(place);  // an unknown place fails before any work
     keys.push_back({"spin", 1, options.seed, "", place});
   }
-  for (const std::string& track : options.tracks) keys.push_back({track, options.loops, options.seed, "", ""});
+  // The tracks with the spins' hinges, so that a threshold calibrated on a
+  // spin meets readings of the same physics.
+  for (const std::string& track : options.tracks) keys.push_back({track, options.loops, options.seed, "", "", true});
   return keys;
 }
 
@@ -207,7 +209,7 @@ nlohmann::json RunCalibrationStudy(const CalibrationStudyOptions& options,
     replay.configuration = options.configuration;
     replay.estimator = "core";
     if (cell.threshold.place_threshold > 0.0) replay.estimator_parameters["place_threshold"] = cell.threshold.place_threshold;
-    const std::string path = dataset_paths.at({cell.track, options.loops, options.seed, "", ""});
+    const std::string path = dataset_paths.at({cell.track, options.loops, options.seed, "", "", true});
     const ReplayResult result =
         RunReplay(path, replay, phase_dir + "/runs/" + cell.track + "/" + CaseFolder(cell.threshold.name));
     const nlohmann::json& last = result.json["per_loop"].back();

@@ -76,6 +76,22 @@ Image ScoresChart(const PlaceCalibrationResult& r, const std::string& title) {
   return RenderCurveChart(series, options);
 }
 
+// When the reference heading of a spin has completed its warm-up turns
+// (sampled at 1 kHz); the end of the opening standstill without any.
+double WarmupEnd_s(const TrackOptions& options) {
+  if (options.spin_warmup_turns == 0) return options.settle_s;
+  const Track track = MakeTrack(options);
+  const double warmup_rad = 2.0 * M_PI * options.spin_warmup_turns;
+  double turned_rad = 0.0, previous_yaw_rad = track.At(0.0).pose.yaw_rad;
+  for (int tick = 0; tick * 1e-3 <= track.duration_s(); ++tick) {
+    const double yaw_rad = track.At(tick * 1e-3).pose.yaw_rad;
+    turned_rad += std::abs(std::remainder(yaw_rad - previous_yaw_rad, 2.0 * M_PI));
+    previous_yaw_rad = yaw_rad;
+    if (turned_rad >= warmup_rad) return tick * 1e-3;
+  }
+  return track.duration_s();
+}
+
 }  // namespace
 
 PlaceCalibrationResult CalibratePlace(const std::string& dataset_path, const PlaceCalibrationOptions& options,
@@ -90,23 +106,32 @@ PlaceCalibrationResult CalibratePlace(const std::string& dataset_path, const Pla
   PlaceCalibrationResult result;
   SuperTemplateBuilder builder(options.templates);
   std::vector<SuperTemplate> templates;
-  // The behaviour starts after the track's standstill (tracks.h settle_s): the
-  // robot knows when it starts turning, as it commands it, and when it stops. (Not the first
-  // screw command: at a brick place the follower already corrects the push of
-  // the deflected masts while standing.)
-  double settle_s = TrackOptions{}.settle_s;
+  // The behaviour starts after the track's standstill (tracks.h settle_s) and
+  // its warm-up turns: the robot knows when, as it commands the turning (the
+  // reference heading), and when it stops. (Not the first screw command: at a
+  // brick place the follower already corrects the push of the deflected masts
+  // while standing.)
+  TrackOptions track_options;
+  track_options.name = header.track;
+  track_options.loops = header.loops;
   if (!header.parameters_json.empty()) {
     const nlohmann::json p = nlohmann::json::parse(header.parameters_json);
-    if (p.contains("track")) settle_s = p["track"].value("settle_s", settle_s);
+    if (p.contains("track")) {
+      const nlohmann::json& t = p["track"];
+      track_options.settle_s = t.value("settle_s", track_options.settle_s);
+      track_options.spin_rate_radps = t.value("spin_rate_radps", track_options.spin_rate_radps);
+      track_options.spin_warmup_turns = t.value("spin_warmup_turns", track_options.spin_warmup_turns);
+    }
   }
-  result.turn_start_s = settle_s;
+  const double settle_s = track_options.settle_s;
+  result.turn_start_s = WarmupEnd_s(track_options);
   bool turning = false;
   double previous_yaw = 0.0, turned_rad = 0.0;
   double last_stamp_s = 0.0;
   reader.ForEachFrame([&](const SimFrame& frame) {
     last_stamp_s = frame.stamp_ns * 1e-9;
     if (!turning) {
-      if (frame.stamp_ns * 1e-9 < settle_s - 1e-9) return;
+      if (frame.stamp_ns * 1e-9 < result.turn_start_s - 1e-9) return;
       turning = true;
       previous_yaw = Yaw(frame.T_world_robot);
     }
@@ -124,7 +149,7 @@ PlaceCalibrationResult CalibratePlace(const std::string& dataset_path, const Pla
   });
   if (!turning) {
     throw std::runtime_error("dataset '" + dataset_path + "' ends before the turning starts at " +
-                             std::to_string(settle_s) + " s");
+                             std::to_string(result.turn_start_s) + " s");
   }
   // And it ends before the closing standstill: standing, every template
   // repeats the one before, which the detector would take for a turn's end.

@@ -33,7 +33,7 @@ struct PlaceCalibrationOptions {
 
 struct PlaceCalibrationResult {
   SpinCalibration calibration;
-  double turn_start_s = 0.0;            // end of the track's standstill, on the dataset's time base
+  double turn_start_s = 0.0;  // end of the standstill and the warm-up turns (tracks.h), on the dataset's time base
   std::vector<double> template_time_s;  // per template
   // Heading the robot had really turned since turn_start_s at each template
   // (ground truth, unwrapped), and at the detected turn ends (NaN if none).

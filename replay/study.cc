@@ -535,8 +535,8 @@ std::string StudyPhaseName(StudyPhase phase) {
 }
 
 bool DatasetKey::operator<(const DatasetKey& other) const {
-  return std::tie(track, loops, seed, mast_faults, place) <
-         std::tie(other.track, other.loops, other.seed, other.mast_faults, other.place);
+  return std::tie(track, loops, seed, mast_faults, place, axisymmetric_hinge) <
+         std::tie(other.track, other.loops, other.seed, other.mast_faults, other.place, other.axisymmetric_hinge);
 }
 
 std::string DatasetFileName(const DatasetKey& key) {
@@ -547,6 +547,7 @@ std::string DatasetFileName(const DatasetKey& key) {
     const size_t faults = 1 + static_cast<size_t>(std::count(key.mast_faults.begin(), key.mast_faults.end(), ','));
     name += "_" + std::to_string(faults) + "masts_" + Sha256OfString(key.mast_faults).substr(0, 10);
   }
+  if (key.axisymmetric_hinge) name += "_axisymmetric";
   return name + ".mcap";
 }
 

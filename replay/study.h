@@ -67,10 +67,14 @@ struct DatasetKey {
   // A calibration spin at this place (robot_model/calibration_places.h; track
   // "spin", 1 loop); "" = the track as named.
   std::string place;
+  // The masts' hinges bend with an axisymmetric spring (MastOptions); a
+  // calibration spin always does.
+  bool axisymmetric_hinge = false;
   bool operator<(const DatasetKey& other) const;
 };
 // "<track>_<loops>loops_seed<seed>.mcap"; a calibration spin "spin_<place>_seed<seed>.mcap"; with faulty masts
-// "<track>_<loops>loops_seed<seed>_<n>masts_<10 hex of the spec's SHA-256>.mcap"
+// "<track>_<loops>loops_seed<seed>_<n>masts_<10 hex of the spec's SHA-256>.mcap"; with axisymmetric hinges
+// "..._axisymmetric.mcap"
 std::string DatasetFileName(const DatasetKey& key);
 
 // One case of the fault study: unit faults injected at replay and/or

@@ -6,13 +6,15 @@ namespace wb {
 
 namespace {
 
-// The spin (tracks.h): 2 s standing, then 4 pi at 0.3 rad/s with 1 s ramps;
-// the first turn ends at about 23.4 s, the second at 44.9 s. The intruder
-// comes in a third of the way into the second turn and leaves before its end.
-constexpr double kIntruderIn_s = 29.0;
-constexpr double kIntruderArrives_s = 31.0;
-constexpr double kIntruderLeaves_s = 35.0;
-constexpr double kIntruderOut_s = 37.0;
+// The spin (tracks.h): 2 s standing, then one warm-up turn and the two turns
+// of the behaviour, 6 pi at 0.3 rad/s with 1 s ramps: the warm-up ends at
+// about 23.4 s, the novel turn at 44.4 s, the familiar one at 65.3 s. The
+// intruder comes in a quarter of the way into the familiar turn and leaves
+// before its end.
+constexpr double kIntruderIn_s = 50.0;
+constexpr double kIntruderArrives_s = 52.0;
+constexpr double kIntruderLeaves_s = 56.0;
+constexpr double kIntruderOut_s = 58.0;
 
 // A 0.2 m box slid in from 1 m away (on the side away from the
 // place's box) to `(x_m, y_m)` and back out.
@@ -69,6 +71,10 @@ SimulationOptions CalibrationSpinOptions(const CalibrationPlace& place, uint64_t
   options.track.name = "spin";
   options.track.loops = 1;
   options.track.start = place.pose;
+  options.track.spin_warmup_turns = 1;
+  // Masts riding a box top must repeat their readings turn after turn
+  // (whisker_mast.h, docs/place_recognition.md).
+  options.robot.mast.axisymmetric_hinge = true;
   options.arena.moving_obstacles = place.moving_obstacles;
   return options;
 }

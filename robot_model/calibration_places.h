@@ -41,7 +41,8 @@ const std::vector<CalibrationPlace>& CalibrationPlaces();
 // Throws std::invalid_argument naming the places there are.
 const CalibrationPlace& FindCalibrationPlace(const std::string& name);
 
-// Two full turns on the spot at `place` (track "spin", one loop), in the
+// One warm-up turn and the two turns of the behaviour on the spot at `place`
+// (track "spin", one loop, tracks.h spin_warmup_turns), in the
 // thesis arena plus the place's moving obstacles.
 SimulationOptions CalibrationSpinOptions(const CalibrationPlace& place, uint64_t seed);
 

@@ -188,6 +188,7 @@ nlohmann::json SimulationOptionsToJson(const SimulationOptions& o) {
                    {"gyro_random_walk_radps2_sqrt_hz", o.odometry.gyro_random_walk_radps2_sqrt_hz},
                    {"gyro_turn_on_bias_radps", o.odometry.gyro_turn_on_bias_radps}};
   // Only when set, so the thesis tracks' recorded parameters (and bytes) stay as they were.
+  if (o.track.spin_warmup_turns != 0) j["track"]["spin_warmup_turns"] = o.track.spin_warmup_turns;
   if (o.track.start) {
     j["track"]["start"] = {{"x_m", o.track.start->x_m}, {"y_m", o.track.start->y_m}, {"yaw_rad", o.track.start->yaw_rad}};
   }
@@ -202,6 +203,7 @@ nlohmann::json SimulationOptionsToJson(const SimulationOptions& o) {
   }
   if (!o.mast_faults.faults.empty()) j["mast_faults"] = SensorFaultPlanSpec(o.mast_faults);
   if (o.robot.mast.friction != MastOptions{}.friction) j["whisker"]["friction"] = o.robot.mast.friction;
+  if (o.robot.mast.axisymmetric_hinge) j["whisker"]["hinge"] = "axisymmetric";
   return j;
 }
 

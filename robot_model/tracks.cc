@@ -152,6 +152,10 @@ Track MakeTrack(const TrackOptions& options) {
     for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
     throw std::invalid_argument("unknown track '" + options.name + "': expected one of " + list);
   }
+  if (options.spin_warmup_turns < 0) {
+    throw std::invalid_argument("spin warm-up turns must not be negative, got " +
+                                std::to_string(options.spin_warmup_turns));
+  }
   if (options.loops < 1) {
     throw std::invalid_argument("loops must be at least 1, got " + std::to_string(options.loops));
   }
@@ -164,7 +168,8 @@ Track MakeTrack(const TrackOptions& options) {
   std::vector<std::pair<TrackPiece, int>> pieces;
   if (options.name == "spin") {
     for (int loop = 0; loop < options.loops; ++loop) {
-      pieces.push_back({{Kind::kTurn, 0.0, 0.0, 4.0 * M_PI, false}, loop});  // two full turns
+      const double turns = 2.0 + (loop == 0 ? options.spin_warmup_turns : 0);
+      pieces.push_back({{Kind::kTurn, 0.0, 0.0, 2.0 * M_PI * turns, false}, loop});
     }
   } else if (options.name == "random") {
     RandomStream rng(options.seed, "track/random");

@@ -16,7 +16,8 @@
 //   random seeded sequence of the loop, U and eight, each driven forwards or
 //          retraced in reverse (the thesis's random run combined "elements of
 //          various tracks"); --loops elements.
-//   spin   two full turns on the spot at the start pose.
+//   spin   two full turns on the spot at the start pose (after
+//          spin_warmup_turns more).
 //
 // Speeds: 0.2 m/s along the path (the RM3 at 42 RPM), 0.3 rad/s when spinning,
 // trapezoidal ramps at 0.2 m/s^2 where the robot starts, stops or reverses.
@@ -55,6 +56,12 @@ struct TrackOptions {
   double accel_mps2 = 0.2;
   double spin_accel_radps2 = 0.3;
   double settle_s = 2.0;  // standing still at the start (and end): gyro bias estimation
+  // Spin: full turns before the two of the behaviour. Whiskers remember: a
+  // mast riding a box top keeps the direction it came with until it drops off,
+  // so the first turn from standing reads what the arrival left, the next ones
+  // what the turn before left. One turn more brings every mast into the state
+  // it repeats turn after turn (docs/place_recognition.md).
+  int spin_warmup_turns = 0;
   // Where the track begins, in the world frame; unset: the track's own start
   // (the common start, or (0, 1.02) for the line). Calibration spins use it.
   std::optional<Pose2> start;

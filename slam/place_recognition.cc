@@ -88,6 +88,7 @@ TurnEnd DetectTurnEnd(const std::vector<double>& score, int begin, int end, cons
                       std::vector<double>* filtered) {
   TurnEnd turn;
   const int gap = options.min_gap + 1;
+  std::vector<int> scored_count(static_cast<size_t>(std::max(end - begin, 0)));
   std::vector<double> scored;  // the finite scores of the turn so far
   double r = kNaN;
   for (int j = begin; j < end; ++j) {
@@ -99,13 +100,24 @@ TurnEnd DetectTurnEnd(const std::vector<double>& score, int begin, int end, cons
       scored.push_back(d);
     }
     (*filtered)[static_cast<size_t>(j)] = r;
+    scored_count[static_cast<size_t>(j - begin)] = static_cast<int>(scored.size());
+  }
+  for (int j = begin; j < end; ++j) {
     // A turn is longer than its descent (gap templates): before that many
     // scores the median is not yet the novel level.
-    if (turn.detected >= 0 || static_cast<int>(scored.size()) < gap) continue;
-    const double novel_level = Median(scored);
-    if (r <= (1.0 - options.descent_fraction) * novel_level) {
+    const int count = scored_count[static_cast<size_t>(j - begin)];
+    if (count < gap) continue;
+    const double novel_level =
+        Median(std::vector<double>(scored.begin(), scored.begin() + static_cast<std::ptrdiff_t>(count)));
+    const double level = (1.0 - options.descent_fraction) * novel_level;
+    // And r stays down for gap templates (or to the end of the turns): a
+    // familiar heading, not a passing resemblance within the novel turn.
+    bool stays = true;
+    for (int k = j; stays && k < std::min(j + gap, end); ++k) stays = (*filtered)[static_cast<size_t>(k)] <= level;
+    if (stays) {
       turn.detected = j;
       turn.novel_level = novel_level;
+      break;
     }
   }
   return turn;
@@ -115,12 +127,20 @@ TurnEnd DetectTurnEnd(const std::vector<double>& score, int begin, int end, cons
 // CalibrateFromSpins): where the line fitted to the scores in the band, the
 // noise floor taken out, reaches 0. -1 with fewer than three scores in the
 // band, no fall, or the full turn outside [begin, end).
-int PlaceTurnEnd(const std::vector<double>& score, int begin, int end, int detected, int gap, double familiar_level,
-                 double novel_level, const SpinCalibrationOptions& options) {
+int PlaceTurnEnd(const std::vector<double>& score, const std::vector<double>& filtered, int begin, int end,
+                 int detected, int gap, double familiar_level, double novel_level,
+                 const SpinCalibrationOptions& options) {
   const double low = familiar_level + options.descent_fit_low * (novel_level - familiar_level);
   const double high = familiar_level + options.descent_fit_high * (novel_level - familiar_level);
+  // The descent begins where r last rose: scores before it belong to the
+  // novel turn, whose own rises through the band would tilt the line.
+  int descent_begin = detected;
+  while (descent_begin > std::max(begin, detected - gap) &&
+         !(filtered[static_cast<size_t>(descent_begin - 1)] < filtered[static_cast<size_t>(descent_begin)])) {
+    --descent_begin;
+  }
   std::vector<double> js, ds;
-  for (int j = std::max(begin, detected - gap); j < std::min(end, detected + gap); ++j) {
+  for (int j = descent_begin; j < std::min(end, detected + gap); ++j) {
     const double d = score[static_cast<size_t>(j)];
     if (d >= low && d <= high) {
       js.push_back(j);
@@ -337,7 +357,8 @@ SpinCalibration CalibrateFromSpins(const std::vector<SuperTemplate>& templates, 
   if (familiar_window.empty()) return fail("no finite score after the first turn's end");
   c.familiar_level = Median(familiar_window);
   c.first_turn_end =
-      PlaceTurnEnd(c.min_score, c.novel_begin, n, first.detected, gap, c.familiar_level, first.novel_level, options);
+      PlaceTurnEnd(c.min_score, c.filtered_score, c.novel_begin, n, first.detected, gap, c.familiar_level,
+                   first.novel_level, options);
   if (c.first_turn_end < 0) return fail("no line fits the descent at the end of the first turn");
   c.novel_end = c.first_turn_end - gap;
   if (c.novel_end <= c.novel_begin) return fail("the first turn is too short for min_gap: no novel region");
@@ -346,8 +367,8 @@ SpinCalibration CalibrateFromSpins(const std::vector<SuperTemplate>& templates, 
   for (int j = c.first_turn_end; j < n; ++j) c.detection_score[static_cast<size_t>(j)] = min_score(j, c.first_turn_end);
   const TurnEnd second = DetectTurnEnd(c.detection_score, c.first_turn_end, n, options, &c.filtered_score);
   if (second.detected >= 0) {
-    c.second_turn_end = PlaceTurnEnd(c.detection_score, c.first_turn_end, n, second.detected, gap, c.familiar_level,
-                                     second.novel_level, options);
+    c.second_turn_end = PlaceTurnEnd(c.detection_score, c.filtered_score, c.first_turn_end, n, second.detected, gap,
+                                     c.familiar_level, second.novel_level, options);
   }
 
   for (int j = c.novel_begin; j < n; ++j) {

@@ -116,7 +116,7 @@ struct SpinCalibrationOptions {
   // of the turn's novel level: a real descent, which one noisy sample (moving r
   // by 1 - k1 of its jump) or the end of a burst of novel templates (r
   // returning to the novel level) cannot fake.
-  double descent_fraction = 0.5;
+  double descent_fraction = 0.7;
   // The turn's end is placed by a line fitted to the unfiltered scores of the
   // descent between these fractions of the way from the familiar to the
   // novel level (see CalibrateFromSpins): the middle of the descent, where

@@ -41,8 +41,10 @@ WhiskerMast::WhiskerMast(World& world, btRigidBody* robot_body, const btTransfor
   mast_->setCcdSweptSphereRadius(static_cast<btScalar>(r));
 
   const double dt = world.options().dt_s;
-  // Bullet clamps K to I/(16 dt^2) and the damping to I/dt without telling
-  // (physics.md section 7.2): refuse parameters it would silently change.
+  // Bullet clamps a Spring2 spring to I/(16 dt^2) and the damping to I/dt
+  // without telling (physics.md section 7.2): refuse parameters it would
+  // silently change. (The axisymmetric spring is applied explicitly; the same
+  // bound, sqrt(k / I) dt <= 1/4, keeps its integration accurate.)
   const double k_max = pivot_inertia / (16.0 * dt * dt);
   if (options.stiffness_Nm_per_rad > k_max) {
     throw std::invalid_argument("whisker spring " + std::to_string(options.stiffness_Nm_per_rad) +
@@ -66,12 +68,14 @@ WhiskerMast::WhiskerMast(World& world, btRigidBody* robot_body, const btTransfor
   hinge->setAngularUpperLimit(btVector3(lim, lim, 0));
   for (int axis = 3; axis <= 4; ++axis) {
     hinge->enableSpring(axis, true);
-    hinge->setStiffness(axis, static_cast<btScalar>(stiffness_), false);
+    // With the axisymmetric hinge the spring is ApplySpringTorque's.
+    hinge->setStiffness(axis, options.axisymmetric_hinge ? 0 : static_cast<btScalar>(stiffness_), false);
     hinge->setDamping(axis, static_cast<btScalar>(damping), false);
     hinge->setEquilibriumPoint(axis, 0);
   }
   hinge_ = hinge.get();
   world.AddConstraint(std::move(hinge), true);
+  if (options.axisymmetric_hinge) world.AddPreStepHook([this] { ApplySpringTorque(); });
   // Start resting; the first activity check wakes the masts that can touch something.
   SetActive(world, false);
 }
@@ -162,6 +166,19 @@ void WhiskerMast::Seize(World& world) {
   stiffness_ = 0.0;
   faulty_ = true;
   seized_ = true;
+}
+
+void WhiskerMast::ApplySpringTorque() {
+  if (!options_.axisymmetric_hinge || !active_ || faulty_) return;
+  const btVector3 rest_axis = (robot_->getWorldTransform() * T_body_whisker_).getBasis().getColumn(2);
+  const btVector3 mast_axis = (mast_->getWorldTransform() * T_mast_whisker_).getBasis().getColumn(2);
+  const btVector3 tilt_axis = rest_axis.cross(mast_axis);  // length sin theta
+  const btScalar sin_theta = tilt_axis.length();
+  if (sin_theta < btScalar(1e-12)) return;
+  const btScalar theta = std::atan2(sin_theta, rest_axis.dot(mast_axis));
+  const btVector3 torque = tilt_axis * (-static_cast<btScalar>(stiffness_) * theta / sin_theta);
+  mast_->applyTorque(torque);
+  robot_->applyTorque(-torque);
 }
 
 void WhiskerMast::SlideSeizedAnchor() {

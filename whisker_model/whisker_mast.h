@@ -33,7 +33,7 @@ struct MastOptions {
   // K <= I/(16 dt^2) needs I >= 9.1e-5 kg m^2; 20 g gives I_pivot = 1.5e-4
   // (physics.md section 7.2). Static deflection does not depend on it.
   double mass_kg = 0.020;
-  // Spring of each bending axis. RM3_gazebo sets 5.7 N m/rad, but its robot is
+  // Bending spring of the hinge. RM3_gazebo sets 5.7 N m/rad, but its robot is
   // kinematic (planar_move): mast forces never act back on it. On our dynamic
   // robot a 5.7 N m/rad mast lifted 45 deg over a box edge pushes back with
   // about 25 N; with the 8-10 masts a box engages, that exceeds the screws'
@@ -42,6 +42,19 @@ struct MastOptions {
   // within 6 cm at 1.5 and 3 cm at 1.0. 1.0 leaves margin, and a 5 N tip force
   // at 45 deg is still a firm silicone hinge.
   double stiffness_Nm_per_rad = 1.0;
+  // How the spring acts. A silicone hinge is axisymmetric: torque k theta
+  // about the axis that tilts the mast back, theta its angle off the rest
+  // axis in any direction (then the spring is an applied torque,
+  // ApplySpringTorque, and Spring2 keeps only the damping). Bullet's Spring2
+  // springs act on the two joint angles (a, b) of u = Rx(a) Ry(b) z instead,
+  // equal only to second order: at 0.8 rad they bend a mast 5 % less on the
+  // diagonal, and one pressed onto a box top gets four stable directions
+  // along the joint axes and takes whichever its history leads it to
+  // (docs/place_recognition.md). The thesis tracks still use those springs:
+  // the axisymmetric hinge moves their odometry error (U-shape 1.42 -> 1.70
+  // times the thesis's, line 1.20 -> 0.86; docs/odometry.md), whose
+  // calibration has to be redone first. Calibration spins use it.
+  bool axisymmetric_hinge = false;
   // Damping as a ratio of critical. RM3_gazebo's 2.0 N m s/rad is far above the
   // clamp I/dt = 0.15 (whisker.md section 6): we damp critically, so a released
   // mast settles within a few periods (31 Hz natural frequency) without ringing.
@@ -115,6 +128,12 @@ class WhiskerMast {
   void SlideSeizedAnchor();
 
  private:
+  // The axisymmetric hinge spring's torque on the mast and its reaction on
+  // the robot, before every physics step (the constructor registers it with
+  // the world, which must not step once the mast is gone). No-op with the
+  // per-axis springs, at rest, or once faulty (their hinges are Break's and
+  // Seize's).
+  void ApplySpringTorque();
   // Static equilibrium under gravity in the current chassis attitude, as hinge angles.
   Eigen::Vector2d EquilibriumRad() const;
   btTransform RestMastPose() const;

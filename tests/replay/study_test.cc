@@ -97,6 +97,7 @@ TEST(DatasetFileNameTest, NamesARecordingByTrackLoopsAndSeedAndByItsFaultyMastsO
   EXPECT_EQ(masts.size(), std::string("circle_3loops_seed1_2masts_0123456789.mcap").size()) << masts;
   EXPECT_NE(masts, DatasetFileName({"circle", 3, 1, "broken:12@30.5,stuck:40@11", ""}));
   EXPECT_EQ(DatasetFileName({"spin", 1, 2, "", "B1"}), "spin_B1_seed2.mcap");
+  EXPECT_EQ(DatasetFileName({"eight", 3, 1, "", "", true}), "eight_3loops_seed1_axisymmetric.mcap");
 }
 
 TEST_F(StudyPlanTest, RejectsAnUnknownTrackConfigurationOrEstimatorBeforeAnyWork) {
@@ -153,7 +154,7 @@ TEST(CalibrationStudyTest, RecordsOneSpinPerPlaceAndEachTrackOnceAndRejectsAnUnk
   const std::vector<DatasetKey> keys = CalibrationStudyDatasets(options);
   ASSERT_EQ(keys.size(), 8u + 2u);
   EXPECT_EQ(DatasetFileName(keys.front()), "spin_B1_seed1.mcap");
-  EXPECT_EQ(DatasetFileName(keys.back()), "random_3loops_seed1.mcap");
+  EXPECT_EQ(DatasetFileName(keys.back()), "random_3loops_seed1_axisymmetric.mcap");
   options.places = {"B1", "X9"};
   EXPECT_THROW(CalibrationStudyDatasets(options), std::invalid_argument);
 }

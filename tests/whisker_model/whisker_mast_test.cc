@@ -27,14 +27,15 @@ struct MastRig {
     return o;
   }
   // Pushes the tip with `force_N`, always perpendicular to the mast, in the
-  // whisker x-z plane, so the lever arm is the full mast length.
-  void StepWithTipForce(double force_N) {
+  // plane of the whisker z axis and the direction `direction_rad` from whisker
+  // x towards y, so the lever arm is the full mast length.
+  void StepWithTipForce(double force_N, double direction_rad = 0.0) {
     const btTransform T_world_pivot = base->getWorldTransform() *
                                       btTransform(btQuaternion(btVector3(1, 0, 0), M_PI), btVector3(0, 0, -0.06));
     const Eigen::Vector3d u = mast->MastDirWhisker();
     const btVector3 u_world = T_world_pivot.getBasis() * btVector3(u.x(), u.y(), u.z());
-    const btVector3 x_world = T_world_pivot.getBasis().getColumn(0);
-    const btVector3 push = (x_world - x_world.dot(u_world) * u_world).normalized() * force_N;
+    const btVector3 d_world = T_world_pivot.getBasis() * btVector3(std::cos(direction_rad), std::sin(direction_rad), 0);
+    const btVector3 push = (d_world - d_world.dot(u_world) * u_world).normalized() * force_N;
     const btVector3 tip = T_world_pivot.getOrigin() + 0.15 * u_world;
     mast->body()->applyForce(push, tip - mast->body()->getCenterOfMassPosition());
     world.Step();
@@ -53,6 +54,22 @@ TEST(WhiskerMast, TipForceSettlesWithinFivePercentOfTheStaticAngle) {
   const double angle_rad = std::acos(rig.mast->MastDirWhisker().z());
   EXPECT_NEAR(angle_rad, expected_rad, 0.05 * expected_rad);
   EXPECT_GT(rig.mast->MastDirWhisker().x(), 0.0);
+}
+
+// A silicone hinge bends alike in every direction: theta = F L / k along a
+// joint axis and between the two, and towards the push. (Bullet's per-axis
+// springs bend 0.760 rad, 3 deg off, on the diagonal here.)
+TEST(WhiskerMast, AnAxisymmetricHingeBendsAsFarInEveryDirectionAndTowardsThePush) {
+  MastOptions options;
+  options.axisymmetric_hinge = true;
+  const double force_N = 0.8 * options.stiffness_Nm_per_rad / 0.15;  // 0.8 rad, as on a box top
+  for (const double direction_rad : {0.0, M_PI / 4, 3 * M_PI / 4, -M_PI / 3}) {
+    MastRig rig(0.0, options);
+    for (int i = 0; i < 3000; ++i) rig.StepWithTipForce(force_N, direction_rad);
+    const Eigen::Vector3d u = rig.mast->MastDirWhisker();
+    EXPECT_NEAR(std::acos(u.z()), 0.8, 0.002) << "direction " << direction_rad;
+    EXPECT_NEAR(std::atan2(u.y(), u.x()), direction_rad, 0.002) << "direction " << direction_rad;
+  }
 }
 
 TEST(WhiskerMast, ReleasedMastReturnsToRest) {

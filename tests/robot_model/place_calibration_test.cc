@@ -60,9 +60,9 @@ TEST(PlaceCalibration, OnBareFloorTheWhiskersFeelNothingAndTheCalibrationIsFlagg
 // warm-up turn, the scores alone find both turn ends within 10 deg of the
 // true full turns, and the familiar turn repeats the novel one well enough
 // for a confident threshold. (Without the warm-up the first turn reads what
-// the arrival left the masts riding the box top, and its end is found at
-// 633 deg; with Bullet's per-axis hinge springs those masts wander between
-// four directions and the second end is not found.)
+// the start left the masts riding the box top, and its end was found at 633
+// deg; with Bullet's per-axis hinge springs those masts wander between four
+// directions and the second end was not found; docs/place_recognition.md.)
 TEST(PlaceCalibration, BesideABoxEdgeBothTurnEndsAreFoundWithinTenDegreesAndTheThresholdIsConfident) {
   const PlaceCalibrationResult r =
       CalibratePlace(SimulateSpin("B1"), PlaceCalibrationOptions{}, ::testing::TempDir() + "/calibration_B1");

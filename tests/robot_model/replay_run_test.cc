@@ -152,5 +152,37 @@ TEST(Replay, GivesTheEstimatorTheNormalisedReadingsOfTheEnabledWhiskersAndRecord
   EXPECT_EQ(gated.json["estimator_parameters"]["place_threshold"].get<double>(), 1.0);
 }
 
+// Two full loops of the circle: the second meets the first loop's boxes, and
+// the core closes loops there.
+TEST(Replay, ListsEveryAcceptedLoopClosureWithItsErrorAgainstTheTruth) {
+  const std::string path = ::testing::TempDir() + "/replay_circle_2loops.mcap";
+  SimulationOptions simulation;
+  simulation.track.name = "circle";
+  simulation.track.loops = 2;
+  DatasetWriter writer(path, MakeDatasetInfo(simulation, "whiskerbench test"));
+  Simulate(simulation, [&](const SimFrame& frame) { writer.Write(frame); });
+  writer.Close();
+
+  ReplayOptions options;
+  options.estimator = "core";
+  const ReplayResult result = RunReplay(path, options, ::testing::TempDir() + "/replay_closures");
+  const nlohmann::json& closures = result.json["loop_closures"];
+  ASSERT_GT(closures["accepted"].get<int>(), 0) << "no loop closed in two loops";
+  ASSERT_EQ(closures["each"].size(), closures["accepted"].get<size_t>());
+  int beyond = 0;
+  for (const nlohmann::json& c : closures["each"]) {
+    // From the earlier pass to the later one, a loop of the track apart at least.
+    EXPECT_GT(c["to_s"].get<double>() - c["from_s"].get<double>(), 20.0);
+    EXPECT_GE(c["error_m"].get<double>(), 0.0);
+    // The core's closures are within centimetres and a degree of the truth.
+    EXPECT_LT(c["error_m"].get<double>(), 0.05);
+    EXPECT_LT(c["error_deg"].get<double>(), 1.0);
+    const bool is_false = c["error_m"].get<double>() > 0.2 || c["error_deg"].get<double>() > 5.0;
+    EXPECT_EQ(c["false"].get<bool>(), is_false);
+    beyond += is_false;
+  }
+  EXPECT_EQ(closures["false"].get<int>(), beyond);
+}
+
 }  // namespace
 }  // namespace wb

@@ -52,7 +52,10 @@ struct CoreOptions {
   double min_inlier_ratio = 0.85;
   double max_inlier_rmse_m = 0.01;
   double max_correction_m = 0.6;     // largest plausible drift correction between passes
-  double max_correction_rad = 0.1;   // heading drift between passes stays below 6 deg once the graph holds it
+  // Heading drift between passes: the gyro's scale error alone (odom_sigma_yaw_per_rad, 1.5 %) is
+  // 0.094 rad (1 sigma) over one loop's 2 pi of turning, which a first closure after a full loop
+  // must absorb (the circle with N3 needed 0.103 rad); 0.25 rad is 2.7 sigma of that.
+  double max_correction_rad = 0.25;
   // Repeated patterns: ICP restarted from this many guesses on each of two
   // rings (radius max_correction_m / 2 and max_correction_m) around the prior,
   // and from the prior turned by +-max_correction_rad, must not end in another

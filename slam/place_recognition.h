@@ -112,10 +112,13 @@ struct SpinCalibrationOptions {
   // Eq. 9's k1: a time constant of k1 / (1 - k1) = 9 templates (0.09 s, 1.5 deg
   // of the spin) damps a single noisy score tenfold and delays little.
   double k1 = 0.9;
-  // A turn has ended once the filtered score r fell below (1 - descent_fraction)
-  // of the turn's novel level: a real descent, which one noisy sample (moving r
-  // by 1 - k1 of its jump) or the end of a burst of novel templates (r
-  // returning to the novel level) cannot fake.
+  // A turn has ended once the filtered score r fell to (1 - descent_fraction)
+  // of the turn's novel level and stays there for min_gap + 1 templates (or
+  // to the end): a real descent, which one noisy sample (moving r by 1 - k1 of
+  // its jump), the end of a burst of novel templates (r returning to the novel
+  // level) or a passing resemblance within the novel turn (at B2 r dips to 0.3
+  // of the median for a moment) cannot fake. 0.7: the true ends fall to the
+  // noise floor, a tenth of the novel level and less.
   double descent_fraction = 0.7;
   // The turn's end is placed by a line fitted to the unfiltered scores of the
   // descent between these fractions of the way from the familiar to the
@@ -196,10 +199,12 @@ struct SpinCalibration {
 //  1. Detected at the first j where r(j) <= (1 - descent_fraction) times the
 //     median detection score of the turn so far (its novel level; a median,
 //     so a burst of novel templates does not raise it), once the turn has
-//     min_gap + 1 scores.
-//  2. Placed by the descent: the detection scores d within min_gap + 1
-//     templates either side of the detection that lie between
-//     descent_fit_low and descent_fit_high of the way from the familiar level
+//     min_gap + 1 scores, and r stays at or below that for min_gap + 1
+//     templates (or to the end of the templates).
+//  2. Placed by the descent: the detection scores d from where r last rose
+//     (at most min_gap + 1 before the detection) to min_gap + 1 after it
+//     that lie between descent_fit_low and descent_fit_high of the way from
+//     the familiar level
 //     f to the novel level, the noise floor taken out as sqrt(d^2 - f^2) (the
 //     score of a shift s under noise is about sqrt(s^2 + f^2)), get a
 //     least-squares line; the full turn is where it reaches 0, where a

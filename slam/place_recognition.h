@@ -204,10 +204,9 @@ struct SpinCalibration {
 //  2. Placed by the descent: the detection scores d from where r last rose
 //     (at most min_gap + 1 before the detection) to min_gap + 1 after it
 //     that lie between descent_fit_low and descent_fit_high of the way from
-//     the familiar level
-//     f to the novel level, the noise floor taken out as sqrt(d^2 - f^2) (the
-//     score of a shift s under noise is about sqrt(s^2 + f^2)), get a
-//     least-squares line; the full turn is where it reaches 0, where a
+//     the familiar level f to the novel level, the noise floor taken out as
+//     sqrt(d^2 - f^2) (the score of a shift s under noise is about
+//     sqrt(s^2 + f^2)), get a least-squares line; the full turn is where it reaches 0, where a
 //     noise-free field would match exactly. On the test's synthetic spin
 //     this lands within 1.5 deg of the full turn for familiar levels up to
 //     half the novel level; the first score at the familiar level came 3 deg

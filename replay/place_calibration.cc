@@ -76,22 +76,6 @@ Image ScoresChart(const PlaceCalibrationResult& r, const std::string& title) {
   return RenderCurveChart(series, options);
 }
 
-// When the reference heading of a spin has completed its warm-up turns
-// (sampled at 1 kHz); the end of the opening standstill without any.
-double WarmupEnd_s(const TrackOptions& options) {
-  if (options.spin_warmup_turns == 0) return options.settle_s;
-  const Track track = MakeTrack(options);
-  const double warmup_rad = 2.0 * M_PI * options.spin_warmup_turns;
-  double turned_rad = 0.0, previous_yaw_rad = track.At(0.0).pose.yaw_rad;
-  for (int tick = 0; tick * 1e-3 <= track.duration_s(); ++tick) {
-    const double yaw_rad = track.At(tick * 1e-3).pose.yaw_rad;
-    turned_rad += std::abs(std::remainder(yaw_rad - previous_yaw_rad, 2.0 * M_PI));
-    previous_yaw_rad = yaw_rad;
-    if (turned_rad >= warmup_rad) return tick * 1e-3;
-  }
-  return track.duration_s();
-}
-
 }  // namespace
 
 PlaceCalibrationResult CalibratePlace(const std::string& dataset_path, const PlaceCalibrationOptions& options,
@@ -124,7 +108,7 @@ PlaceCalibrationResult CalibratePlace(const std::string& dataset_path, const Pla
     }
   }
   const double settle_s = track_options.settle_s;
-  result.turn_start_s = WarmupEnd_s(track_options);
+  result.turn_start_s = MakeTrack(track_options).TimeAfterTurning_s(2.0 * M_PI * track_options.spin_warmup_turns);
   bool turning = false;
   double previous_yaw = 0.0, turned_rad = 0.0;
   double last_stamp_s = 0.0;

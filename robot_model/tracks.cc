@@ -229,6 +229,16 @@ Track MakeTrack(const TrackOptions& options) {
   return track;
 }
 
+double Track::TimeAfterTurning_s(double turned_rad) const {
+  double before_rad = 0.0;  // turned in the turning segments before this one
+  for (const Segment& seg : segments_) {
+    if (!seg.turn) continue;
+    if (before_rad + seg.total >= turned_rad) return seg.TimeAt(turned_rad - before_rad);
+    before_rad += seg.total;
+  }
+  return duration_s_;
+}
+
 TrackSample Track::At(double t_s) const {
   TrackSample sample;
   sample.pose = start_;

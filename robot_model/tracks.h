@@ -83,6 +83,10 @@ class Track {
   const Pose2& start() const { return start_; }
   int loops() const { return loops_; }
   TrackSample At(double t_s) const;
+  // When the reference has turned `turned_rad` on the spot, summed over the
+  // turns on the spot from the start (exact, from the speed profile);
+  // duration_s() if it never turns that far.
+  double TimeAfterTurning_s(double turned_rad) const;
   // Start times of the loops, for per-loop metrics.
   const std::vector<double>& loop_start_s() const { return loop_start_s_; }
 

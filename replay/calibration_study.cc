@@ -128,17 +128,24 @@ std::string ReportMarkdown(const nlohmann::json& study, const CalibrationStudyOp
   return md.str();
 }
 
+// The recordings: a spin per place, and each track with the spins' hinges,
+// so that a threshold calibrated on a spin meets readings of the same physics.
+DatasetKey SpinDataset(const CalibrationStudyOptions& options, const std::string& place) {
+  return {"spin", 1, options.seed, "", place};
+}
+DatasetKey TrackDataset(const CalibrationStudyOptions& options, const std::string& track) {
+  return {track, options.loops, options.seed, "", "", true};
+}
+
 }  // namespace
 
 std::vector<DatasetKey> CalibrationStudyDatasets(const CalibrationStudyOptions& options) {
   std::vector<DatasetKey> keys;
   for (const std::string& place : PlaceNames(options)) {
     FindCalibrationPlace(place);  // an unknown place fails before any work
-    keys.push_back({"spin", 1, options.seed, "", place});
+    keys.push_back(SpinDataset(options, place));
   }
-  // The tracks with the spins' hinges, so that a threshold calibrated on a
-  // spin meets readings of the same physics.
-  for (const std::string& track : options.tracks) keys.push_back({track, options.loops, options.seed, "", "", true});
+  for (const std::string& track : options.tracks) keys.push_back(TrackDataset(options, track));
   return keys;
 }
 
@@ -165,7 +172,7 @@ nlohmann::json RunCalibrationStudy(const CalibrationStudyOptions& options,
   std::vector<nlohmann::json> place_results;
   for (const std::string& name : places) {
     const CalibrationPlace& place = FindCalibrationPlace(name);
-    const std::string path = dataset_paths.at({"spin", 1, options.seed, "", place.name});
+    const std::string path = dataset_paths.at(SpinDataset(options, place.name));
     calibration.chart_title = place.name + " (" + place.kind + "), " + options.configuration;
     const PlaceCalibrationResult r = CalibratePlace(path, calibration, phase_dir + "/places/" + place.name);
     nlohmann::json j = r.json;
@@ -209,7 +216,7 @@ nlohmann::json RunCalibrationStudy(const CalibrationStudyOptions& options,
     replay.configuration = options.configuration;
     replay.estimator = "core";
     if (cell.threshold.place_threshold > 0.0) replay.estimator_parameters["place_threshold"] = cell.threshold.place_threshold;
-    const std::string path = dataset_paths.at({cell.track, options.loops, options.seed, "", "", true});
+    const std::string path = dataset_paths.at(TrackDataset(options, cell.track));
     const ReplayResult result =
         RunReplay(path, replay, phase_dir + "/runs/" + cell.track + "/" + CaseFolder(cell.threshold.name));
     const nlohmann::json& last = result.json["per_loop"].back();

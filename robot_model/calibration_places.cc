@@ -32,18 +32,20 @@ MovingObstacle Intruder(double x_m, double y_m) {
 
 const std::vector<CalibrationPlace>& CalibrationPlaces() {
   // Box positions from ThesisArenaLayout (physics/arena.cc). The spin centre
-  // lies 4.5 cm inside one edge of the box, so that every mast leaves the box
-  // top once a turn (the innermost masts circle at 5.3 cm): centred, the
+  // lies 4.5 cm inside one edge of a 0.2 m box, so that every mast leaves the
+  // box top once a turn (the innermost masts circle at 5.3 cm): centred, the
   // masts riding the top all along read what their history left them, as a
   // frictionless tip (MastOptions::friction) has no preferred direction. The
-  // inner masts' readings still wander from turn to turn (measured,
-  // docs/place_recognition.md), and calibration fails here too. The far
-  // corners stay inside the screws' free circle of 0.227 m (0.2 m box: 0.184 m;
-  // 0.3 m box: 0.216 m). Each place's neighbours are beyond the chassis corner
-  // radius (0.62 m). Intruders come to the open side, 0.17 m from the centre.
+  // far corners (0.184 m) stay inside the screws' free circle of 0.227 m. The
+  // layout has three such boxes for four places, so B2 shares S1's box at
+  // another edge. B2 was first at a long edge of the 10 cm tall 0.3 m box,
+  // where three masts can lie on the top or be caught against the side, and
+  // its calibration was rightly flagged (docs/place_recognition.md). Each
+  // place's neighbours are beyond the chassis corner radius (0.62 m).
+  // Intruders come to the open side, 0.17 m from the centre.
   static const std::vector<CalibrationPlace> places = {
       {"B1", "bricks", "over an edge of the 0.2 m box on the loop's top straight", {1.255, 0.0, 0.0}, {}, true},
-      {"B2", "bricks", "over a long edge of the 0.3 m box on the line track", {1.6, 1.075, 0.0}, {}, true},
+      {"B2", "bricks", "over the top edge of the 0.2 m box on the line track", {2.8, 1.075, 0.0}, {}, true},
       {"S1", "spoiled", "over the 0.2 m box on the line track; a box slides in during the second turn",
        {2.855, 1.02, 0.0}, {Intruder(3.025, 1.02)}, false},
       {"S2", "spoiled", "over the 0.2 m box on the loop's bottom straight; a box slides in during the second turn",

@@ -3,9 +3,9 @@
 // Where the RM3 calibrates its place recognition: two full turns on the spot
 // (the "spin" track) at eight places of the thesis arena, after the second
 // seed paper's experiment at eight places of an office and a car park
-// (shared/seeds/002, sections IV-V). docs/place_recognition.md draws them.
+// (shared/seeds/002, sections IV-V). docs/place_recognition.md lists them.
 //
-//   bricks    spin centred just inside an edge of a 0.2 m (or 0.3 m) box of
+//   bricks    spin centred just inside an edge of a 0.2 m box of
 //             the layout: the bottom whiskers sweep over it, and the offset
 //             makes the scene differ all the way round (centred, a square box
 //             would look the same every 90 deg). The box must stay inside the

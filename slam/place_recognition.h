@@ -116,8 +116,9 @@ struct SpinCalibrationOptions {
   // of the turn's novel level and stays there for min_gap + 1 templates (or
   // to the end): a real descent, which one noisy sample (moving r by 1 - k1 of
   // its jump), the end of a burst of novel templates (r returning to the novel
-  // level) or a passing resemblance within the novel turn (at B2 r dips to 0.3
-  // of the median for a moment) cannot fake. 0.7: the true ends fall to the
+  // level) or a passing resemblance within the novel turn (at a long edge of
+  // the 0.3 m box r dips to 0.3 of the median for a moment,
+  // docs/place_recognition.md) cannot fake. 0.7: the true ends fall to the
   // noise floor, a tenth of the novel level and less.
   double descent_fraction = 0.7;
   // The turn's end is placed by a line fitted to the unfiltered scores of the

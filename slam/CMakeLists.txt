@@ -4,6 +4,7 @@ find_package(Ceres REQUIRED)
 add_library(wb_slam
   core_estimator.cc
   estimator.cc
+  internal/heading_drift.cc
   internal/odometry_scale.cc
   internal/pose_graph.cc
   internal/registration.cc

@@ -30,6 +30,7 @@ std::vector<internal::NamedParameter> Fields(CoreOptions& o) {
           {"loop_search_radius_m", &o.loop_search_radius_m},
           {"loop_target_window_m", &o.loop_target_window_m},
           {"loop_max_candidates", &o.loop_max_candidates},
+          {"loop_older_passes_in_turn", &o.loop_older_passes_in_turn},
           {"same_direction_only", &o.same_direction_only},
           {"loop_target_min_points", &o.loop_target_min_points},
           {"icp_coarse_correspondence_m", &o.icp_coarse_correspondence_m},
@@ -56,6 +57,9 @@ std::vector<internal::NamedParameter> Fields(CoreOptions& o) {
           {"optimiser_iterations", &o.optimiser_iterations},
           {"place_threshold", &o.place_threshold},
           {"place_window_frames", &o.place_window_frames},
+          {"heading_drift_estimation", &o.heading_drift_estimation},
+          {"heading_drift_window_s", &o.heading_drift_window_s},
+          {"heading_drift_min_span_s", &o.heading_drift.min_span_s},
           {"scale_estimation", &o.scale_estimation},
           {"scale_refresh_change", &o.scale_refresh_change},
           {"scale_min_groups", &o.scale.min_groups},
@@ -74,6 +78,8 @@ struct Node {
   bool reversing = false;  // driven backwards (odometry motion from the previous node)
   Eigen::Isometry3d T_odom_node_3d = Eigen::Isometry3d::Identity();
   double travel_m = 0.0;  // odometry path length at the node
+  double turned_rad = 0.0;      // odometry heading change since the start, unwrapped
+  double yaw_adjust_rad = 0.0;  // heading drift added to the motion from the previous node
   int64_t stamp_ns = 0;
   int first_frame = 0;
   Cloud tips_node_m;  // contacts while the node was the latest, in its frame
@@ -104,6 +110,7 @@ class CoreEstimator : public Estimator {
     const Se2 T_odom_robot = ProjectToSe2(frame.T_odom_robot);
     const Se2 step = T_odom_frame_.empty() ? Se2{} : last_odom_.inverse() * T_odom_robot;
     travel_m_ += step.translation().norm();
+    turned_rad_ += step.yaw_rad;
     last_odom_ = T_odom_robot;
     if (options_.scale_estimation) {
       touching_.clear();
@@ -195,10 +202,38 @@ class CoreEstimator : public Estimator {
 
   void RescaleOdometryEdges(double scale, internal::PoseGraph2d* graph) const {
     for (const Node& node : nodes_) {
-      if (node.odometry_edge >= 0) {
-        graph->set_measurement(static_cast<size_t>(node.odometry_edge), Scaled(node.T_previous_node, scale));
-      }
+      if (node.odometry_edge < 0) continue;
+      graph->set_measurement(static_cast<size_t>(node.odometry_edge), OdometryMotion(node, scale));
     }
+  }
+
+  // The odometry edge's measurement into 'node': its odometry motion, scaled,
+  // with the heading drift expected when it was made.
+  static Se2 OdometryMotion(const Node& node, double scale) {
+    Se2 motion = Scaled(node.T_previous_node, scale);
+    motion.yaw_rad = NormalizeAngle(motion.yaw_rad + node.yaw_adjust_rad);
+    return motion;
+  }
+
+  // Refits the heading drift on the nodes up to 'anchor' (which just closed a
+  // loop) within heading_drift_window_s: the graph's heading there is held by
+  // the loop closures.
+  void UpdateHeadingDrift(int anchor) {
+    if (!options_.heading_drift_estimation) return;
+    const double end_s = static_cast<double>(nodes_[static_cast<size_t>(anchor)].stamp_ns) * 1e-9;
+    std::vector<internal::HeadingDriftSample> samples;
+    for (int n = anchor; n >= 0; --n) {
+      const Node& node = nodes_[static_cast<size_t>(n)];
+      const double stamp_s = static_cast<double>(node.stamp_ns) * 1e-9;
+      if (stamp_s < end_s - options_.heading_drift_window_s) break;
+      samples.push_back({stamp_s, node.turned_rad, NormalizeAngle(graph_.pose(n).yaw_rad - node.T_odom_node.yaw_rad)});
+    }
+    std::reverse(samples.begin(), samples.end());
+    for (size_t k = 1; k < samples.size(); ++k) {  // unwrap: neighbours differ by far less than pi
+      samples[k].correction_rad =
+          samples[k - 1].correction_rad + NormalizeAngle(samples[k].correction_rad - samples[k - 1].correction_rad);
+    }
+    heading_drift_ = internal::FitHeadingDrift(samples, options_.heading_drift);
   }
 
   // Adopts a changed scale estimate into the live graph (a few times per run).
@@ -218,6 +253,7 @@ class CoreEstimator : public Estimator {
     node.T_odom_node = T_odom_robot;
     node.T_odom_node_3d = frame.T_odom_robot;
     node.travel_m = travel_m_;
+    node.turned_rad = turned_rad_;
     node.stamp_ns = frame.stamp_ns;
     node.first_frame = frame_index;
     if (PlaceRecognitionOn()) {
@@ -233,11 +269,15 @@ class CoreEstimator : public Estimator {
       node.T_previous_node = T_prev_node;
       node.reversing = T_prev_node.x_m < 0.0;
       node.odometry_edge = static_cast<int>(graph_.edges().size());
-      graph_.AddNode(graph_.pose(prev_index) * Scaled(T_prev_node, scale_));
+      if (heading_drift_.fitted) {
+        node.yaw_adjust_rad = heading_drift_.rate_radps * static_cast<double>(node.stamp_ns - prev.stamp_ns) * 1e-9 +
+                              heading_drift_.per_turn * T_prev_node.yaw_rad;
+      }
+      graph_.AddNode(graph_.pose(prev_index) * OdometryMotion(node, scale_));
       internal::PoseGraphEdge edge;
       edge.from = prev_index;
       edge.to = prev_index + 1;
-      edge.T_from_to = Scaled(T_prev_node, scale_);
+      edge.T_from_to = OdometryMotion(node, scale_);
       edge.information = OdometryInformation(T_prev_node, node.travel_m - prev.travel_m,
                                              static_cast<double>(node.stamp_ns - prev.stamp_ns) * 1e-9);
       graph_.AddEdge(edge);
@@ -287,11 +327,15 @@ class CoreEstimator : public Estimator {
       for (const Eigen::Vector3d& p : nodes_[static_cast<size_t>(n)].tips_node_m) scan_anchor_m.push_back(T_anchor_node * p);
     }
     if (static_cast<int>(scan_anchor_m.size()) < options_.scan_min_points) return;
-    if (TryLoopClosures(anchor, first, last_closed, scan_anchor_m)) graph_.Optimise(options_.optimiser_iterations);
+    if (TryLoopClosures(anchor, first, last_closed, scan_anchor_m)) {
+      graph_.Optimise(options_.optimiser_iterations);
+      UpdateHeadingDrift(anchor);
+    }
   }
 
   // The nearest node of each earlier pass within the search radius, most recent pass first.
-  std::vector<int> LoopCandidates(int anchor, int scan_first) const {
+  // 'turn' picks the older pass (loop_older_passes_in_turn): one more each scan.
+  std::vector<int> LoopCandidates(int anchor, int scan_first, int turn) const {
     const Node& a = nodes_[static_cast<size_t>(anchor)];
     const Eigen::Vector2d p_a = graph_.pose(anchor).translation();
     std::vector<int> candidates;
@@ -320,8 +364,15 @@ class CoreEstimator : public Estimator {
     }
     if (best >= 0) candidates.push_back(best);
     std::reverse(candidates.begin(), candidates.end());
-    if (static_cast<int>(candidates.size()) > options_.loop_max_candidates) {
-      candidates.resize(static_cast<size_t>(options_.loop_max_candidates));
+    const int tested = options_.loop_max_candidates;
+    if (static_cast<int>(candidates.size()) > tested) {
+      // candidates[tested - 1 ..] are the older passes; one of them, in turn.
+      const size_t older = candidates.size() - static_cast<size_t>(tested) + 1;
+      if (options_.loop_older_passes_in_turn && tested > 0) {
+        candidates[static_cast<size_t>(tested - 1)] =
+            candidates[static_cast<size_t>(tested - 1) + static_cast<size_t>(turn) % older];
+      }
+      candidates.resize(static_cast<size_t>(tested));
     }
     return candidates;
   }
@@ -421,7 +472,7 @@ class CoreEstimator : public Estimator {
   bool TryLoopClosures(int anchor, int scan_first, int scan_last, const Cloud& scan_anchor_m) {
     bool added = false;
     const internal::Icp2dOptions icp = IcpOptions();
-    for (const int candidate : LoopCandidates(anchor, scan_first)) {
+    for (const int candidate : LoopCandidates(anchor, scan_first, scans_tried_++)) {
       const Cloud target = TargetAround(candidate, scan_first);
       if (static_cast<int>(target.size()) < options_.loop_target_min_points) continue;
       // Before ICP, which costs far more.
@@ -477,11 +528,14 @@ class CoreEstimator : public Estimator {
   internal::PoseGraph2d graph_;
   Se2 last_odom_;
   double travel_m_ = 0.0;
+  double turned_rad_ = 0.0;  // odometry heading change since the start, unwrapped
+  internal::HeadingDrift heading_drift_;  // applied to new nodes' odometry edges
   double last_contact_travel_m_ = 0.0;
   int scan_first_node_ = -1;
   std::vector<LoopClosure> accepted_;
   int rejected_ = 0;
   int place_rejected_ = 0;  // of rejected_, by place recognition
+  int scans_tried_ = 0;     // scans tested for loop closures so far
   internal::OdometryScaleEstimator scale_estimator_;
   double scale_ = 1.0;  // true per odometry distance in the live graph's edges
   std::vector<int> touching_;

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "slam/estimator.h"
+#include "slam/internal/heading_drift.h"
 #include "slam/internal/odometry_scale.h"
 
 namespace wb {
@@ -35,7 +36,13 @@ struct CoreOptions {
   // a whole scan (scan_max_length_m) plus the correction (max_correction_m),
   // or a scan that runs past the target's end fits better one box off.
   double loop_target_window_m = 2.0;
-  int loop_max_candidates = 3;         // most recent passes tested per scan (hdl_graph_slam tests several)
+  int loop_max_candidates = 3;         // passes tested per scan (hdl_graph_slam tests several)
+  // Which: the most recent passes, and with this the last of them replaced by
+  // an older pass, each in turn (one more each scan). Recent passes alone copy
+  // a drifted stretch forward: on the 1 km random track (seed 1, S2) a 9 deg
+  // heading jump in a stretch without contact stayed in every later pass,
+  // closed only to its drifted predecessors (docs/performance.md).
+  bool loop_older_passes_in_turn = true;
   // Only passes driven the same way (forward or reverse) as the scan: on the
   // U-shape a reverse scan fitted a forward pass 5 deg off (seed 1, S3).
   bool same_direction_only = true;
@@ -87,6 +94,14 @@ struct CoreOptions {
   // before, and EstimatorFrame::readings are not used.
   double place_threshold = 0.0;
   int place_window_frames = 5;  // frames per template (SuperTemplateOptions); the calibration's window
+
+  // The gyro's heading drift (rate and per radian turned) measured by the
+  // loop closures over the recent window and applied to the odometry of new
+  // nodes (heading_drift.h). The window is recent enough for the walking bias:
+  // it moves by 6.7e-4 rad/s (1 sigma) in 300 s.
+  bool heading_drift_estimation = true;
+  double heading_drift_window_s = 300.0;
+  internal::HeadingDriftOptions heading_drift;
 
   // Odometry distance scale from the whiskers passing edges (odometry_scale.h);
   // the live graph adopts a new estimate when it moved by scale_refresh_change.

@@ -93,6 +93,66 @@ std::unique_ptr<Estimator> Replayed(const SyntheticRun& run, const nlohmann::jso
   return estimator;
 }
 
+// Shuttling over an irregular row of the same boxes (no two gaps alike, so
+// every scan fits one place only), with exact odometry: forward over 4 m,
+// back in reverse, and so on for `legs` legs. The forward legs are the passes
+// core compares; frames of leg k are [k * kShuttleLegFrames, (k + 1) * kShuttleLegFrames).
+constexpr int kShuttleLegFrames = 2000;  // 4 m at 0.2 m/s, 100 Hz
+
+bool OnAnIrregularBox(double x_m, double y_m) {
+  for (const double box_x_m : {0.9, 1.45, 2.35, 2.75, 3.6}) {
+    if (std::abs(x_m - box_x_m) + std::abs(y_m) < 0.15) return true;
+  }
+  return false;
+}
+
+SyntheticRun ShuttleRun(int legs) {
+  SyntheticRun run;
+  const double step_m = 4.0 / kShuttleLegFrames;
+  double x_m = 0.0;
+  for (int i = 0; i < legs * kShuttleLegFrames; ++i) {
+    const bool reverse = (i / kShuttleLegFrames) % 2 == 1;
+    if (i % kShuttleLegFrames != 0) x_m += reverse ? -step_m : step_m;
+    EstimatorFrame frame;
+    frame.stamp_ns = static_cast<int64_t>(i) * 10000000;
+    frame.T_odom_robot = AtX(x_m);
+    for (int array = 0; array < 5; ++array) {
+      for (int column = 0; column < 8; ++column) {
+        const Eigen::Vector3d tip_robot_m(-0.2625 + 0.075 * column, -0.1 + 0.05 * array, 0.1);
+        if (OnAnIrregularBox(x_m + tip_robot_m.x(), tip_robot_m.y())) {
+          frame.contacts.push_back({array * 8 + column, tip_robot_m});
+        }
+      }
+    }
+    run.frames.push_back(frame);
+    run.T_world_robot.push_back(AtX(x_m));
+  }
+  return run;
+}
+
+// Accepted closures from a node of leg `from_leg` to one of leg `to_leg`.
+int ClosuresBetweenLegs(const Estimator& estimator, int from_leg, int to_leg) {
+  const auto leg = [](int64_t stamp_ns) { return static_cast<int>(stamp_ns / 10000000 / kShuttleLegFrames); };
+  int count = 0;
+  for (const LoopClosure& c : estimator.AcceptedLoopClosures()) {
+    count += leg(c.from_stamp_ns) == from_leg && leg(c.to_stamp_ns) == to_leg;
+  }
+  return count;
+}
+
+TEST(CoreEstimator, OlderPassesTakeTurnsWithTheMostRecentOnesAsLoopCandidates) {
+  // Forward passes are legs 0, 2, 4, 6 and 8. Leg 8 has four earlier ones and
+  // three are tested (loop_max_candidates): legs 6 and 4, and 2 or 0 in turn.
+  const SyntheticRun run = ShuttleRun(9);
+  const auto in_turn = Replayed(run, nlohmann::json::object());
+  EXPECT_EQ(FalseClosures(*in_turn, run), 0);
+  EXPECT_GT(ClosuresBetweenLegs(*in_turn, 6, 8), 0);
+  EXPECT_GT(ClosuresBetweenLegs(*in_turn, 0, 8), 0);
+  const auto recent_only = Replayed(run, {{"loop_older_passes_in_turn", false}});
+  EXPECT_GT(ClosuresBetweenLegs(*recent_only, 2, 8), 0);
+  EXPECT_EQ(ClosuresBetweenLegs(*recent_only, 0, 8), 0);
+}
+
 TEST(CoreEstimator, ALoopCandidateOnARepeatedPatternIsRejectedNotClosedFalsely) {
   const SyntheticRun run = RepeatedPatternRun();
   const auto estimator = Replayed(run, nlohmann::json::object());

@@ -33,6 +33,12 @@ bool OnABox(double x_m, double y_m) {
   return false;
 }
 
+// The synthetic whisker field: 5 arrays of 8 tips on a 7.5 x 5 cm grid, 0.1 m up.
+constexpr int kGridWhiskers = 40;
+Eigen::Vector3d GridTipRobot(int whisker) {
+  return {-0.2625 + 0.075 * (whisker % 8), -0.1 + 0.05 * (whisker / 8), 0.1};
+}
+
 Eigen::Isometry3d AtX(double x_m) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.translation().x() = x_m;
@@ -56,17 +62,15 @@ SyntheticRun RepeatedPatternRun() {
     EstimatorFrame frame;
     frame.stamp_ns = static_cast<int64_t>(i) * 10000000;
     frame.T_odom_robot = AtX(odom_x_m);
-    for (int array = 0; array < 5; ++array) {
-      for (int column = 0; column < 8; ++column) {
-        const Eigen::Vector3d tip_robot_m(-0.2625 + 0.075 * column, -0.1 + 0.05 * array, 0.1);
-        const bool touching = OnABox(x_m + tip_robot_m.x(), tip_robot_m.y());
-        if (touching) frame.contacts.push_back({array * 8 + column, tip_robot_m});
-        NormalisedReading reading;
-        reading.whisker = array * 8 + column;
-        reading.field_01 = {(touching ? 0.8f : 0.5f) + noise_01(), (touching ? 0.3f : 0.5f) + noise_01(),
-                            0.5f + noise_01()};
-        frame.readings.push_back(reading);
-      }
+    for (int whisker = 0; whisker < kGridWhiskers; ++whisker) {
+      const Eigen::Vector3d tip_robot_m = GridTipRobot(whisker);
+      const bool touching = OnABox(x_m + tip_robot_m.x(), tip_robot_m.y());
+      if (touching) frame.contacts.push_back({whisker, tip_robot_m});
+      NormalisedReading reading;
+      reading.whisker = whisker;
+      reading.field_01 = {(touching ? 0.8f : 0.5f) + noise_01(), (touching ? 0.3f : 0.5f) + noise_01(),
+                          0.5f + noise_01()};
+      frame.readings.push_back(reading);
     }
     run.frames.push_back(frame);
     run.T_world_robot.push_back(AtX(x_m));
@@ -116,13 +120,9 @@ SyntheticRun ShuttleRun(int legs) {
     EstimatorFrame frame;
     frame.stamp_ns = static_cast<int64_t>(i) * 10000000;
     frame.T_odom_robot = AtX(x_m);
-    for (int array = 0; array < 5; ++array) {
-      for (int column = 0; column < 8; ++column) {
-        const Eigen::Vector3d tip_robot_m(-0.2625 + 0.075 * column, -0.1 + 0.05 * array, 0.1);
-        if (OnAnIrregularBox(x_m + tip_robot_m.x(), tip_robot_m.y())) {
-          frame.contacts.push_back({array * 8 + column, tip_robot_m});
-        }
-      }
+    for (int whisker = 0; whisker < kGridWhiskers; ++whisker) {
+      const Eigen::Vector3d tip_robot_m = GridTipRobot(whisker);
+      if (OnAnIrregularBox(x_m + tip_robot_m.x(), tip_robot_m.y())) frame.contacts.push_back({whisker, tip_robot_m});
     }
     run.frames.push_back(frame);
     run.T_world_robot.push_back(AtX(x_m));

@@ -98,9 +98,11 @@ std::unique_ptr<Estimator> Replayed(const SyntheticRun& run, const nlohmann::jso
 }
 
 // Shuttling over an irregular row of the same boxes (no two gaps alike, so
-// every scan fits one place only), with exact odometry: forward over 4 m,
-// back in reverse, and so on for `legs` legs. The forward legs are the passes
-// core compares; frames of leg k are [k * kShuttleLegFrames, (k + 1) * kShuttleLegFrames).
+// every scan fits one place only): forward over 4 m, back in reverse, and so
+// on for `legs` legs, then (after an odd number of legs) on forward over
+// `bare_stretch_m` with nothing to touch. The forward legs are the passes core
+// compares; frames of leg k are [k * kShuttleLegFrames, (k + 1) * kShuttleLegFrames).
+// The odometry is exact but for a gyro bias: its heading turns at `gyro_bias_radps`.
 constexpr int kShuttleLegFrames = 2000;  // 4 m at 0.2 m/s, 100 Hz
 
 bool OnAnIrregularBox(double x_m, double y_m) {
@@ -110,16 +112,25 @@ bool OnAnIrregularBox(double x_m, double y_m) {
   return false;
 }
 
-SyntheticRun ShuttleRun(int legs) {
+SyntheticRun ShuttleRun(int legs, double gyro_bias_radps = 0.0, double bare_stretch_m = 0.0) {
   SyntheticRun run;
   const double step_m = 4.0 / kShuttleLegFrames;
+  const int frames = legs * kShuttleLegFrames + static_cast<int>(bare_stretch_m / step_m);
   double x_m = 0.0;
-  for (int i = 0; i < legs * kShuttleLegFrames; ++i) {
-    const bool reverse = (i / kShuttleLegFrames) % 2 == 1;
-    if (i % kShuttleLegFrames != 0) x_m += reverse ? -step_m : step_m;
+  Eigen::Vector2d odom_m = Eigen::Vector2d::Zero();
+  double odom_yaw_rad = 0.0;
+  for (int i = 0; i < frames; ++i) {
+    const bool reverse = i < legs * kShuttleLegFrames && (i / kShuttleLegFrames) % 2 == 1;
+    if (i > 0 && i % kShuttleLegFrames != 0) {
+      const double signed_step_m = reverse ? -step_m : step_m;
+      x_m += signed_step_m;
+      odom_yaw_rad += gyro_bias_radps * 0.01;
+      odom_m += signed_step_m * Eigen::Vector2d(std::cos(odom_yaw_rad), std::sin(odom_yaw_rad));
+    }
     EstimatorFrame frame;
     frame.stamp_ns = static_cast<int64_t>(i) * 10000000;
-    frame.T_odom_robot = AtX(x_m);
+    frame.T_odom_robot = Eigen::Translation3d(odom_m.x(), odom_m.y(), 0.0) *
+                         Eigen::AngleAxisd(odom_yaw_rad, Eigen::Vector3d::UnitZ());
     for (int whisker = 0; whisker < kGridWhiskers; ++whisker) {
       const Eigen::Vector3d tip_robot_m = GridTipRobot(whisker);
       if (OnAnIrregularBox(x_m + tip_robot_m.x(), tip_robot_m.y())) frame.contacts.push_back({whisker, tip_robot_m});
@@ -151,6 +162,33 @@ TEST(CoreEstimator, OlderPassesTakeTurnsWithTheMostRecentOnesAsLoopCandidates) {
   const auto recent_only = Replayed(run, {{"loop_older_passes_in_turn", false}});
   EXPECT_GT(ClosuresBetweenLegs(*recent_only, 2, 8), 0);
   EXPECT_EQ(ClosuresBetweenLegs(*recent_only, 0, 8), 0);
+}
+
+TEST(CoreEstimator, TheGyroBiasTheLoopsMeasureKeepsTheHeadingOnAStretchWithNothingToTouch) {
+  // 2e-3 rad/s (the bias an hour of walk leaves, docs/performance.md), and an
+  // odometry model that knows it: 0.08 rad between two forward passes, and
+  // 0.06 rad over the 6 m bare stretch unless the bias is taken out.
+  constexpr int kLegs = 13;
+  const SyntheticRun run = ShuttleRun(kLegs, 2e-3, 6.0);
+  const nlohmann::json gyro = {{"odom_sigma_yaw_per_s", 2e-3}};
+  nlohmann::json gyro_without_drift = gyro;
+  gyro_without_drift["heading_drift_estimation"] = false;
+  const auto with_drift = Replayed(run, gyro);
+  const auto without = Replayed(run, gyro_without_drift);
+  // The heading the bare stretch adds to the estimate's error.
+  const auto stretch_heading_error_rad = [&run](const Estimator& estimator) {
+    const std::vector<Eigen::Isometry3d> T_world_robot = estimator.OptimisedTrajectory();
+    const auto yaw_error_rad = [&](size_t i) {
+      const Eigen::AngleAxisd error((run.T_world_robot[i].inverse() * T_world_robot[i]).rotation());
+      return error.angle() * error.axis().z();
+    };
+    return yaw_error_rad(T_world_robot.size() - 1) - yaw_error_rad(kLegs * kShuttleLegFrames - 1);
+  };
+  EXPECT_EQ(FalseClosures(*with_drift, run), 0);
+  EXPECT_LT(std::abs(stretch_heading_error_rad(*with_drift)), 0.01);
+  EXPECT_GT(std::abs(stretch_heading_error_rad(*without)), 0.05);
+  // And with the drift taken out the passes keep meeting within the loop search.
+  EXPECT_GT(with_drift->AcceptedLoopClosures().size(), 4 * without->AcceptedLoopClosures().size());
 }
 
 TEST(CoreEstimator, ALoopCandidateOnARepeatedPatternIsRejectedNotClosedFalsely) {

@@ -49,6 +49,7 @@ std::vector<internal::NamedParameter> Fields(CoreOptions& o) {
           {"odom_sigma_lateral_per_m", &o.odom_sigma_lateral_per_m},
           {"odom_sigma_yaw_per_rad", &o.odom_sigma_yaw_per_rad},
           {"odom_sigma_yaw_per_s", &o.odom_sigma_yaw_per_s},
+          {"odom_bias_walk_radps_per_sqrt_s", &o.odom_bias_walk_radps_per_sqrt_s},
           {"odom_sigma_floor_m", &o.odom_sigma_floor_m},
           {"odom_sigma_floor_rad", &o.odom_sigma_floor_rad},
           {"loop_sigma_m", &o.loop_sigma_m},
@@ -279,7 +280,8 @@ class CoreEstimator : public Estimator {
       edge.to = prev_index + 1;
       edge.T_from_to = OdometryMotion(node, scale_);
       edge.information = OdometryInformation(T_prev_node, node.travel_m - prev.travel_m,
-                                             static_cast<double>(node.stamp_ns - prev.stamp_ns) * 1e-9);
+                                             static_cast<double>(node.stamp_ns - prev.stamp_ns) * 1e-9,
+                                             static_cast<double>(node.stamp_ns - nodes_.front().stamp_ns) * 1e-9);
       graph_.AddEdge(edge);
     }
     nodes_.push_back(std::move(node));
@@ -289,13 +291,16 @@ class CoreEstimator : public Estimator {
   void CloseNode() { nodes_.back().tips_node_m = open_node_tips_.Points(); }
 
   // Diagonal covariance in the earlier node's frame: along and across the
-  // robot's heading, and yaw (gyro scale error on the turn, residual bias over time).
-  Eigen::Matrix3d OdometryInformation(const Se2& T_ab, double travel_m, double dt_s) const {
+  // robot's heading, and yaw (gyro scale error on the turn, the bias, which
+  // walks from its start value, over time; 'run_s' is the run time at the node).
+  Eigen::Matrix3d OdometryInformation(const Se2& T_ab, double travel_m, double dt_s, double run_s) const {
     const double along_m = std::max(options_.odom_sigma_floor_m, options_.odom_sigma_along_per_m * travel_m);
     const double lateral_m = std::max(options_.odom_sigma_floor_m, options_.odom_sigma_lateral_per_m * travel_m);
-    const double yaw_rad =
-        std::max(options_.odom_sigma_floor_rad,
-                 options_.odom_sigma_yaw_per_rad * std::abs(T_ab.yaw_rad) + options_.odom_sigma_yaw_per_s * dt_s);
+    const double bias_radps =
+        std::sqrt(options_.odom_sigma_yaw_per_s * options_.odom_sigma_yaw_per_s +
+                  options_.odom_bias_walk_radps_per_sqrt_s * options_.odom_bias_walk_radps_per_sqrt_s * run_s);
+    const double yaw_rad = std::max(options_.odom_sigma_floor_rad,
+                                    options_.odom_sigma_yaw_per_rad * std::abs(T_ab.yaw_rad) + bias_radps * dt_s);
     Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
     information(0, 0) = 1.0 / (along_m * along_m);
     information(1, 1) = 1.0 / (lateral_m * lateral_m);

@@ -79,6 +79,9 @@ struct CoreOptions {
   double odom_sigma_lateral_per_m = 0.01;
   double odom_sigma_yaw_per_rad = 0.015;
   double odom_sigma_yaw_per_s = 2.4e-4;
+  // The bias then walks (docs/odometry.md: 3.88e-5 rad/s^2/sqrt(Hz), ADIS16448):
+  // its sigma at run time t is sqrt(odom_sigma_yaw_per_s^2 + walk^2 t), 2e-3 rad/s after an hour.
+  double odom_bias_walk_radps_per_sqrt_s = 3.88e-5;
   double odom_sigma_floor_m = 0.001;
   double odom_sigma_floor_rad = 0.0005;
   double loop_sigma_m = 0.02;    // about the inlier distance

@@ -102,7 +102,8 @@ std::unique_ptr<Estimator> Replayed(const SyntheticRun& run, const nlohmann::jso
 // on for `legs` legs, then (after an odd number of legs) on forward over
 // `bare_stretch_m` with nothing to touch. The forward legs are the passes core
 // compares; frames of leg k are [k * kShuttleLegFrames, (k + 1) * kShuttleLegFrames).
-// The odometry is exact but for a gyro bias: its heading turns at `gyro_bias_radps`.
+// The odometry is exact but for a gyro bias: its heading turns at `gyro_bias_radps`,
+// or, with `bias_ramps`, at a rate growing from 0 at the start to that at the end.
 constexpr int kShuttleLegFrames = 2000;  // 4 m at 0.2 m/s, 100 Hz
 
 bool OnAnIrregularBox(double x_m, double y_m) {
@@ -112,7 +113,8 @@ bool OnAnIrregularBox(double x_m, double y_m) {
   return false;
 }
 
-SyntheticRun ShuttleRun(int legs, double gyro_bias_radps = 0.0, double bare_stretch_m = 0.0) {
+SyntheticRun ShuttleRun(int legs, double gyro_bias_radps = 0.0, double bare_stretch_m = 0.0,
+                        bool bias_ramps = false) {
   SyntheticRun run;
   const double step_m = 4.0 / kShuttleLegFrames;
   const int frames = legs * kShuttleLegFrames + static_cast<int>(bare_stretch_m / step_m);
@@ -124,7 +126,7 @@ SyntheticRun ShuttleRun(int legs, double gyro_bias_radps = 0.0, double bare_stre
     if (i > 0 && i % kShuttleLegFrames != 0) {
       const double signed_step_m = reverse ? -step_m : step_m;
       x_m += signed_step_m;
-      odom_yaw_rad += gyro_bias_radps * 0.01;
+      odom_yaw_rad += (bias_ramps ? gyro_bias_radps * i / frames : gyro_bias_radps) * 0.01;
       odom_m += signed_step_m * Eigen::Vector2d(std::cos(odom_yaw_rad), std::sin(odom_yaw_rad));
     }
     EstimatorFrame frame;
@@ -189,6 +191,26 @@ TEST(CoreEstimator, TheGyroBiasTheLoopsMeasureKeepsTheHeadingOnAStretchWithNothi
   EXPECT_GT(std::abs(stretch_heading_error_rad(*without)), 0.05);
   // And with the drift taken out the passes keep meeting within the loop search.
   EXPECT_GT(with_drift->AcceptedLoopClosures().size(), 4 * without->AcceptedLoopClosures().size());
+}
+
+TEST(CoreEstimator, AGyroBiasThatWalksAsTheOdometryModelExpectsKeepsTheLateLoops) {
+  // From 0 to 2e-3 rad/s over the 260 s of 13 legs: 1.24e-4 rad/s/sqrt(s) of
+  // walk reaches it at the end. A model that holds the start bias (2.4e-4
+  // rad/s) for the whole run trusts the late odometry edges too much, and
+  // the robust loss gives up the loop edges that disagree with them.
+  constexpr int kLegs = 13;
+  const SyntheticRun run = ShuttleRun(kLegs, 2e-3, 0.0, /*bias_ramps=*/true);
+  const auto walking = Replayed(run, {{"odom_bias_walk_radps_per_sqrt_s", 2e-3 / std::sqrt(260.0)}});
+  const auto constant = Replayed(run, {{"odom_bias_walk_radps_per_sqrt_s", 0.0}});
+  EXPECT_EQ(FalseClosures(*walking, run), 0);
+  const auto late_closures = [](const Estimator& estimator) {
+    int count = 0;
+    for (int leg = 8; leg < kLegs; leg += 2) {
+      for (int earlier = 0; earlier < leg; earlier += 2) count += ClosuresBetweenLegs(estimator, earlier, leg);
+    }
+    return count;
+  };
+  EXPECT_GT(late_closures(*walking), 2 * late_closures(*constant));
 }
 
 TEST(CoreEstimator, ALoopCandidateOnARepeatedPatternIsRejectedNotClosedFalsely) {

@@ -620,7 +620,7 @@ StudyPlan PlanStudy(const StudyOptions& options) {
   if (options.jobs < 1) throw std::invalid_argument("jobs must be at least 1");
   for (int i = 0; i < seeds; ++i) plan.seeds.push_back(options.seed + static_cast<uint64_t>(i));
   for (const std::string& t : plan.tracks) {
-    for (uint64_t s : plan.seeds) plan.datasets.push_back({t, plan.loops, s, "", ""});
+    for (uint64_t s : plan.seeds) plan.datasets.push_back({t, plan.loops, s, "", "", options.axisymmetric_hinge});
   }
   plan.fault_cases.push_back({"none", SensorFaultPlan{}, ""});
   if (options.phase == StudyPhase::kFaults) {
@@ -647,7 +647,9 @@ StudyPlan PlanStudy(const StudyOptions& options) {
       plan.fault_cases.push_back({std::to_string(kFaultStudyMasts) + " masts", SensorFaultPlan{},
                                   SensorFaultPlanSpec(masts)});
       for (const std::string& t : plan.tracks) {
-        for (uint64_t s : plan.seeds) plan.datasets.push_back({t, plan.loops, s, plan.fault_cases.back().mast_faults, ""});
+        for (uint64_t s : plan.seeds) {
+          plan.datasets.push_back({t, plan.loops, s, plan.fault_cases.back().mast_faults, "", options.axisymmetric_hinge});
+        }
       }
     }
   }
@@ -750,7 +752,7 @@ nlohmann::json RunStudy(const StudyOptions& options, const StudyPlan& plan,
     if (cell.estimator == "odometry") replay.estimator_parameters = nlohmann::json::object();
     const FaultCase& fault_case = plan.fault_cases[cell.fault_case];
     replay.faults = fault_case.replay_faults;
-    const DatasetKey key{cell.track, plan.loops, cell.seed, fault_case.mast_faults, ""};
+    const DatasetKey key{cell.track, plan.loops, cell.seed, fault_case.mast_faults, "", options.axisymmetric_hinge};
     const std::string run_dir = phase_dir + "/" + RunFolder(cell);
     const nlohmann::json cell_key = CellKey(replay, dataset_sha256.at(key));
     bool cached = false;
@@ -790,6 +792,7 @@ nlohmann::json RunStudy(const StudyOptions& options, const StudyPlan& plan,
                                  {"loops", key.loops},
                                  {"seed", key.seed},
                                  {"mast_faults", key.mast_faults},
+                                 {"axisymmetric_hinge", key.axisymmetric_hinge},
                                  {"sha256", dataset_sha256.at(key)}});
   }
   study["runs"] = results;

@@ -56,6 +56,9 @@ struct StudyOptions {
   // Reuse complete results of this build in the run folders (see RunStudy).
   bool reuse_results = true;
   ReplayOptions replay;  // voxel size, zeroing, estimator parameters (configuration/estimator are set per run)
+  // Record the datasets with axisymmetric mast hinges (DatasetKey). Off: the
+  // per-axis springs the odometry is calibrated with (docs/odometry.md).
+  bool axisymmetric_hinge = false;
 };
 
 struct DatasetKey {

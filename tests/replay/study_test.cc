@@ -90,6 +90,19 @@ TEST_F(StudyPlanTest, TheFaultStudyRunsS2WithNoneFourEightSixteenFaultyWhiskersA
   EXPECT_NE(DatasetFileName(plan.datasets.back()), DatasetFileName(plan.datasets.front()));
 }
 
+TEST_F(StudyPlanTest, WithAxisymmetricHingesEveryRecordingOfTheStudyHasThemAndAFileOfItsOwn) {
+  StudyOptions options = Options(StudyPhase::kFaults);
+  options.axisymmetric_hinge = true;
+  const StudyPlan plan = PlanStudy(options);
+  ASSERT_EQ(plan.datasets.size(), 8u);  // four tracks, healthy and with faulty masts
+  for (const DatasetKey& key : plan.datasets) {
+    EXPECT_TRUE(key.axisymmetric_hinge) << DatasetFileName(key);
+    const std::string name = DatasetFileName(key);
+    EXPECT_EQ(name.substr(name.size() - std::string("_axisymmetric.mcap").size()), "_axisymmetric.mcap");
+  }
+  EXPECT_FALSE(PlanStudy(Options(StudyPhase::kFaults)).datasets.back().axisymmetric_hinge);
+}
+
 TEST(DatasetFileNameTest, NamesARecordingByTrackLoopsAndSeedAndByItsFaultyMastsOrItsCalibrationPlace) {
   EXPECT_EQ(DatasetFileName({"circle", 3, 1, "", ""}), "circle_3loops_seed1.mcap");
   const std::string masts = DatasetFileName({"circle", 3, 1, "broken:12@30.5,stuck:40@10", ""});

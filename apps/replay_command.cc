@@ -30,11 +30,7 @@ void RunReplayCommand(ReplayArgs& args) {
   }
   args.options.faults = ParseSensorFaultPlan(args.faults, args.fault_seed);
   if (args.random_faults > 0) {
-    std::vector<int> enabled;
-    const WhiskerMask mask = ParseWhiskerConfiguration(args.options.configuration);
-    for (int w = 0; w < kNumWhiskers; ++w) {
-      if (mask.test(static_cast<size_t>(w))) enabled.push_back(w);
-    }
+    const std::vector<int> enabled = EnabledWhiskers(ParseWhiskerConfiguration(args.options.configuration));
     const SensorFaultPlan random = MakeRandomSensorFaultPlan(args.fault_seed, args.random_faults, enabled,
                                                              kRandomFaultEarliest_s, kRandomFaultLatest_s);
     args.options.faults.faults.insert(args.options.faults.faults.end(), random.faults.begin(), random.faults.end());

@@ -625,11 +625,7 @@ StudyPlan PlanStudy(const StudyOptions& options) {
   plan.fault_cases.push_back({"none", SensorFaultPlan{}, ""});
   if (options.phase == StudyPhase::kFaults) {
     if (plan.configurations.size() != 1) throw std::invalid_argument("the fault study runs one configuration");
-    std::vector<int> enabled;
-    const WhiskerMask mask = ParseWhiskerConfiguration(plan.configurations.front());
-    for (int w = 0; w < kNumWhiskers; ++w) {
-      if (mask.test(static_cast<size_t>(w))) enabled.push_back(w);
-    }
+    const std::vector<int> enabled = EnabledWhiskers(ParseWhiskerConfiguration(plan.configurations.front()));
     for (int count : {4, 8, 16}) {
       if (static_cast<size_t>(count) > enabled.size()) continue;
       plan.fault_cases.push_back({std::to_string(count) + " whiskers",

@@ -108,4 +108,12 @@ WhiskerMask ParseWhiskerConfiguration(const std::string& spec) {
                               "': expected N1..N8, S1..S8 or custom:<indices and ranges>, e.g. custom:0-7,16");
 }
 
+std::vector<int> EnabledWhiskers(const WhiskerMask& mask) {
+  std::vector<int> enabled;
+  for (int w = 0; w < kNumWhiskers; ++w) {
+    if (mask.test(static_cast<size_t>(w))) enabled.push_back(w);
+  }
+  return enabled;
+}
+
 }  // namespace wb

@@ -35,4 +35,7 @@ const std::vector<std::string>& ThesisConfigurationNames();
 // Throws std::invalid_argument saying what was wrong and what is expected.
 WhiskerMask ParseWhiskerConfiguration(const std::string& spec);
 
+// The whiskers a mask enables, ascending.
+std::vector<int> EnabledWhiskers(const WhiskerMask& mask);
+
 }  // namespace wb

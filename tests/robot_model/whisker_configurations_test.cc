@@ -70,6 +70,11 @@ TEST(WhiskerConfigurations, CustomMasksTakeIndicesAndRanges) {
   EXPECT_TRUE(mask.test(63));
 }
 
+TEST(WhiskerConfigurations, EnabledWhiskersListsAMasksWhiskersInAscendingOrder) {
+  EXPECT_EQ(EnabledWhiskers(ParseWhiskerConfiguration("custom:63,2,5-6")), (std::vector<int>{2, 5, 6, 63}));
+  EXPECT_TRUE(EnabledWhiskers(WhiskerMask{}).empty());
+}
+
 TEST(WhiskerConfigurations, BadSpecificationsAreRejectedWithWhatIsExpected) {
   for (const char* spec : {"N9", "S0", "X1", "", "custom:", "custom:64", "custom:5-2", "custom:a", "custom:1,,2"}) {
     try {

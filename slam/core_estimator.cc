@@ -79,7 +79,6 @@ struct Node {
   bool reversing = false;  // driven backwards (odometry motion from the previous node)
   Eigen::Isometry3d T_odom_node_3d = Eigen::Isometry3d::Identity();
   double travel_m = 0.0;  // odometry path length at the node
-  double turned_rad = 0.0;      // odometry heading change since the start, unwrapped
   double yaw_adjust_rad = 0.0;  // heading drift added to the motion from the previous node
   int64_t stamp_ns = 0;
   int first_frame = 0;
@@ -111,7 +110,6 @@ class CoreEstimator : public Estimator {
     const Se2 T_odom_robot = ProjectToSe2(frame.T_odom_robot);
     const Se2 step = T_odom_frame_.empty() ? Se2{} : last_odom_.inverse() * T_odom_robot;
     travel_m_ += step.translation().norm();
-    turned_rad_ += step.yaw_rad;
     last_odom_ = T_odom_robot;
     if (options_.scale_estimation) {
       touching_.clear();
@@ -223,11 +221,13 @@ class CoreEstimator : public Estimator {
     if (!options_.heading_drift_estimation) return;
     const double end_s = static_cast<double>(nodes_[static_cast<size_t>(anchor)].stamp_ns) * 1e-9;
     std::vector<internal::HeadingDriftSample> samples;
+    double turned_rad = 0.0;  // odometry heading change from the anchor back to node n
     for (int n = anchor; n >= 0; --n) {
       const Node& node = nodes_[static_cast<size_t>(n)];
       const double stamp_s = static_cast<double>(node.stamp_ns) * 1e-9;
       if (stamp_s < end_s - options_.heading_drift_window_s) break;
-      samples.push_back({stamp_s, node.turned_rad, NormalizeAngle(graph_.pose(n).yaw_rad - node.T_odom_node.yaw_rad)});
+      samples.push_back({stamp_s, turned_rad, NormalizeAngle(graph_.pose(n).yaw_rad - node.T_odom_node.yaw_rad)});
+      turned_rad -= node.T_previous_node.yaw_rad;  // nodes are a fraction of a turn apart: no wrap
     }
     std::reverse(samples.begin(), samples.end());
     for (size_t k = 1; k < samples.size(); ++k) {  // unwrap: neighbours differ by far less than pi
@@ -254,7 +254,6 @@ class CoreEstimator : public Estimator {
     node.T_odom_node = T_odom_robot;
     node.T_odom_node_3d = frame.T_odom_robot;
     node.travel_m = travel_m_;
-    node.turned_rad = turned_rad_;
     node.stamp_ns = frame.stamp_ns;
     node.first_frame = frame_index;
     if (PlaceRecognitionOn()) {
@@ -533,7 +532,6 @@ class CoreEstimator : public Estimator {
   internal::PoseGraph2d graph_;
   Se2 last_odom_;
   double travel_m_ = 0.0;
-  double turned_rad_ = 0.0;  // odometry heading change since the start, unwrapped
   internal::HeadingDrift heading_drift_;  // applied to new nodes' odometry edges
   double last_contact_travel_m_ = 0.0;
   int scan_first_node_ = -1;

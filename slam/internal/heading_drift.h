@@ -27,7 +27,7 @@ struct HeadingDriftOptions {
 
 struct HeadingDriftSample {
   double stamp_s = 0.0;
-  double turned_rad = 0.0;      // signed odometry heading change since the start, unwrapped
+  double turned_rad = 0.0;      // signed odometry heading change from any fixed node, unwrapped
   double correction_rad = 0.0;  // graph heading - odometry heading, unwrapped along the samples
 };
 

@@ -174,12 +174,14 @@ ErrorStatistics ComputeErrorStatistics(const std::vector<double>& errors_m) {
   return stats;
 }
 
-ThesisErrors ComputeThesisErrors(const Trajectory& reference, const Trajectory& estimate) {
-  CheckPairs(reference, estimate, "ComputeThesisErrors");
-  const size_t n = reference.size();
+namespace {
+
+// Eq. 1 and the centralized RMSE over the pairs [begin, end) (ascending, non-empty).
+ThesisErrors ThesisErrorsOver(const Trajectory& reference, const Trajectory& estimate, size_t begin, size_t end) {
+  const size_t n = end - begin;
   Eigen::Vector2d reference_centroid = Eigen::Vector2d::Zero();
   Eigen::Vector2d estimate_centroid = Eigen::Vector2d::Zero();
-  for (size_t i = 0; i < n; ++i) {
+  for (size_t i = begin; i < end; ++i) {
     reference_centroid += reference[i].T_world_robot.translation().head<2>();
     estimate_centroid += estimate[i].T_world_robot.translation().head<2>();
   }
@@ -187,7 +189,7 @@ ThesisErrors ComputeThesisErrors(const Trajectory& reference, const Trajectory& 
   estimate_centroid /= double(n);
 
   double sum_squared = 0.0, sum_squared_centralized = 0.0;
-  for (size_t i = 0; i < n; ++i) {
+  for (size_t i = begin; i < end; ++i) {
     const Eigen::Vector2d p1 = reference[i].T_world_robot.translation().head<2>();
     const Eigen::Vector2d p2 = estimate[i].T_world_robot.translation().head<2>();
     sum_squared += (p1 - p2).squaredNorm();
@@ -198,6 +200,13 @@ ThesisErrors ComputeThesisErrors(const Trajectory& reference, const Trajectory& 
   errors.rmse_m = std::sqrt(sum_squared / double(n));
   errors.centralized_rmse_m = std::sqrt(sum_squared_centralized / double(n));
   return errors;
+}
+
+}  // namespace
+
+ThesisErrors ComputeThesisErrors(const Trajectory& reference, const Trajectory& estimate) {
+  CheckPairs(reference, estimate, "ComputeThesisErrors");
+  return ThesisErrorsOver(reference, estimate, 0, reference.size());
 }
 
 double ImprovementOverOdometryPercent(double odometry_error_m, double estimate_error_m) {
@@ -235,16 +244,10 @@ std::vector<LoopErrors> ComputeThesisErrorsPerLoop(const Trajectory& reference,
                                   " (up to " + std::to_string(end_s) +
                                   " s) holds no associated pose; expected at least one");
     }
-    const auto slice = [](const Trajectory& t, size_t begin, size_t end) {
-      return Trajectory(t.begin() + static_cast<std::ptrdiff_t>(begin),
-                        t.begin() + static_cast<std::ptrdiff_t>(end));
-    };
     LoopErrors loop;
     loop.end_stamp_s = end_s;
-    loop.up_to_loop_end =
-        ComputeThesisErrors(slice(reference, 0, loop_end), slice(estimate, 0, loop_end));
-    loop.loop_only = ComputeThesisErrors(slice(reference, loop_begin, loop_end),
-                                         slice(estimate, loop_begin, loop_end));
+    loop.up_to_loop_end = ThesisErrorsOver(reference, estimate, 0, loop_end);
+    loop.loop_only = ThesisErrorsOver(reference, estimate, loop_begin, loop_end);
     loops.push_back(loop);
     loop_begin = loop_end;
   }

@@ -2,6 +2,8 @@
 
 // Small file helpers shared by everything that writes results.
 
+#include <functional>
+#include <ostream>
 #include <string>
 
 namespace wb {
@@ -17,6 +19,10 @@ std::string ReadFileToString(const std::string& path);
 // Writes `contents` to `<path>.partial-<pid>`, then renames it onto `path`, so a
 // reader never sees a half-written file. Throws std::runtime_error naming the path.
 void WriteFileAtomically(const std::string& path, const std::string& contents);
+// The same with the contents streamed by `write`, for files too large to hold
+// as one string; if `write` throws, the partial file is removed and the
+// exception passes on.
+void WriteFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write);
 
 // SHA-256 of the running program (/proc/self/exe), computed once: cached
 // results are reused only by the very build that made them.

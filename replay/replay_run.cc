@@ -310,17 +310,19 @@ ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& opt
   }
 
   // A pose graph revises the past: score the final trajectory it ends with.
-  const auto finish_start = std::chrono::steady_clock::now();
-  const std::vector<Eigen::Isometry3d> optimised = estimator->OptimisedTrajectory();
-  result.estimator_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - finish_start).count();
-  if (result.estimator_seconds > 0) result.estimator_frames_per_s = static_cast<double>(frames) / result.estimator_seconds;
-  if (!optimised.empty()) {
-    if (optimised.size() != estimate.size()) {
-      throw std::logic_error("estimator '" + estimator->name() + "' returned " + std::to_string(optimised.size()) +
-                             " optimised poses for " + std::to_string(estimate.size()) + " frames");
+  {  // the optimised poses go into the estimate and are freed before the metrics
+    const auto finish_start = std::chrono::steady_clock::now();
+    const std::vector<Eigen::Isometry3d> optimised = estimator->OptimisedTrajectory();
+    result.estimator_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - finish_start).count();
+    if (!optimised.empty()) {
+      if (optimised.size() != estimate.size()) {
+        throw std::logic_error("estimator '" + estimator->name() + "' returned " + std::to_string(optimised.size()) +
+                               " optimised poses for " + std::to_string(estimate.size()) + " frames");
+      }
+      for (size_t i = 0; i < estimate.size(); ++i) estimate[i].T_world_robot = optimised[i];
     }
-    for (size_t i = 0; i < estimate.size(); ++i) estimate[i].T_world_robot = optimised[i];
   }
+  if (result.estimator_seconds > 0) result.estimator_frames_per_s = static_cast<double>(frames) / result.estimator_seconds;
   const LoopClosureCounts closures =
       ScoreLoopClosures(estimator->AcceptedLoopClosures(), estimator->RejectedLoopClosures(), stamps_ns, ground_truth);
 

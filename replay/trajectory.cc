@@ -1,17 +1,16 @@
 #include "replay/trajectory.h"
 
-#include <unistd.h>
-
 #include <array>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
+
+#include "replay/file_util.h"
 
 namespace wb {
 namespace {
@@ -72,75 +71,57 @@ std::string Shorten(std::string_view text) {
 }  // namespace
 
 void WriteTum(const std::string& path, const Trajectory& trajectory, const std::string& comment) {
-  std::string text;
-  if (!comment.empty()) {
-    std::istringstream comment_lines(comment);
-    for (std::string line; std::getline(comment_lines, line);) text += "# " + line + "\n";
-  }
+  // Line by line into the temporary file (a 1 km run's trajectory is 60 MB of
+  // text); a pose that cannot be written removes it again.
+  WriteFileAtomically(path, [&](std::ostream& out) {
+    if (!comment.empty()) {
+      std::istringstream comment_lines(comment);
+      for (std::string line; std::getline(comment_lines, line);) out << "# " << line << '\n';
+    }
 
-  // The previous stamp as ReadTum will see it (after rounding to 9 decimals),
-  // so two stamps closer than 1 ns cannot produce an unreadable file.
-  double previous_written_stamp_s = -INFINITY;
-  for (size_t i = 0; i < trajectory.size(); ++i) {
-    const StampedPose& pose = trajectory[i];
-    const Eigen::Vector3d& p = pose.T_world_robot.translation();
-    const Eigen::Matrix3d R = pose.T_world_robot.linear();
-    if (!std::isfinite(pose.stamp_s) || !p.allFinite() || !R.allFinite()) {
-      throw std::invalid_argument("WriteTum: " + PoseWhere(i, pose.stamp_s) +
-                                  " has a non-finite stamp or pose; expected finite numbers");
-    }
-    const double orthonormality_error =
-        (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
-    if (orthonormality_error > kRotationTolerance ||
-        std::abs(R.determinant() - 1.0) > kRotationTolerance) {
-      throw std::invalid_argument("WriteTum: " + PoseWhere(i, pose.stamp_s) +
-                                  " has a rotation part that is not a rotation matrix; expected "
-                                  "R^T R = I and det R = 1 within 1e-6");
-    }
-    const std::string stamp_text = StampText(pose.stamp_s);
-    double written_stamp_s = 0.0;
-    ParseDouble(stamp_text, written_stamp_s);  // our own digits: always parses
-    if (!(written_stamp_s > previous_written_stamp_s)) {
-      throw std::invalid_argument("WriteTum: " + PoseWhere(i, pose.stamp_s) +
-                                  " is not later than the previous pose by at least 1 ns once "
-                                  "written with 9 decimals; expected strictly increasing stamps");
-    }
-    previous_written_stamp_s = written_stamp_s;
+    // The previous stamp as ReadTum will see it (after rounding to 9 decimals),
+    // so two stamps closer than 1 ns cannot produce an unreadable file.
+    double previous_written_stamp_s = -INFINITY;
+    std::string line;
+    for (size_t i = 0; i < trajectory.size(); ++i) {
+      const StampedPose& pose = trajectory[i];
+      const Eigen::Vector3d& p = pose.T_world_robot.translation();
+      const Eigen::Matrix3d R = pose.T_world_robot.linear();
+      if (!std::isfinite(pose.stamp_s) || !p.allFinite() || !R.allFinite()) {
+        throw std::invalid_argument("WriteTum: " + PoseWhere(i, pose.stamp_s) +
+                                    " has a non-finite stamp or pose; expected finite numbers");
+      }
+      const double orthonormality_error =
+          (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+      if (orthonormality_error > kRotationTolerance ||
+          std::abs(R.determinant() - 1.0) > kRotationTolerance) {
+        throw std::invalid_argument("WriteTum: " + PoseWhere(i, pose.stamp_s) +
+                                    " has a rotation part that is not a rotation matrix; expected "
+                                    "R^T R = I and det R = 1 within 1e-6");
+      }
+      const std::string stamp_text = StampText(pose.stamp_s);
+      double written_stamp_s = 0.0;
+      ParseDouble(stamp_text, written_stamp_s);  // our own digits: always parses
+      if (!(written_stamp_s > previous_written_stamp_s)) {
+        throw std::invalid_argument("WriteTum: " + PoseWhere(i, pose.stamp_s) +
+                                    " is not later than the previous pose by at least 1 ns once "
+                                    "written with 9 decimals; expected strictly increasing stamps");
+      }
+      previous_written_stamp_s = written_stamp_s;
 
-    Eigen::Quaterniond q(R);
-    q.normalize();
-    if (q.w() < 0) q.coeffs() = -q.coeffs();
-    std::string line = stamp_text;
-    for (double value : {p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w()}) {
-      if (value == 0.0) value = 0.0;  // "-0" (e.g. from the sign flip) prints as "0"
-      line += ' ';
-      AppendShortest(line, value);
+      Eigen::Quaterniond q(R);
+      q.normalize();
+      if (q.w() < 0) q.coeffs() = -q.coeffs();
+      line = stamp_text;
+      for (double value : {p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w()}) {
+        if (value == 0.0) value = 0.0;  // "-0" (e.g. from the sign flip) prints as "0"
+        line += ' ';
+        AppendShortest(line, value);
+      }
+      line += '\n';
+      out.write(line.data(), static_cast<std::streamsize>(line.size()));
     }
-    text += line + "\n";
-  }
-
-  // Same pattern as DatasetWriter: temporary name next to the final path,
-  // rename() replaces the final path atomically (POSIX).
-  const std::string temp_path = path + ".partial-" + std::to_string(::getpid());
-  {
-    std::ofstream out(temp_path, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      throw std::runtime_error("WriteTum: cannot create '" + temp_path + "' (temporary file for '" +
-                               path + "'): " + std::strerror(errno));
-    }
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.close();
-    if (!out) {
-      std::remove(temp_path.c_str());
-      throw std::runtime_error("WriteTum: writing '" + temp_path + "' failed");
-    }
-  }
-  if (std::rename(temp_path.c_str(), path.c_str()) != 0) {
-    const std::string reason = std::strerror(errno);
-    std::remove(temp_path.c_str());
-    throw std::runtime_error("WriteTum: cannot rename '" + temp_path + "' to '" + path +
-                             "': " + reason);
-  }
+  });
 }
 
 Trajectory ReadTum(const std::string& path) {

@@ -148,6 +148,9 @@ TEST_F(TrajectoryTest, WriteRejectsNonFinitePosesAndNonRotations) {
   reflected.T_world_robot.linear()(2, 2) = -1.0;
   EXPECT_THROW(WriteTum(path, {reflected}), std::invalid_argument);
   EXPECT_FALSE(fs::exists(path));
+  // A pose that cannot be written after good ones leaves no partial file either.
+  EXPECT_THROW(WriteTum(path, {MakePose(0.0, {0, 0, 0}, 0.0, {0, 0, 1}), nan_pose}), std::invalid_argument);
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 0);
 }
 
 TEST_F(TrajectoryTest, ReadSkipsCommentsButCountsThemInLineNumbers) {

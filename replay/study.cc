@@ -514,6 +514,13 @@ std::string ReportMarkdown(const StudyPlan& plan, const nlohmann::json& study, b
   return md.str();
 }
 
+// The recording of one (track, seed, mast faults) of a study: the one place
+// its key is built, for planning and for looking it up when replaying.
+DatasetKey StudyDataset(const StudyOptions& options, const std::string& track, int loops, uint64_t seed,
+                        const std::string& mast_faults) {
+  return {track, loops, seed, mast_faults, "", options.axisymmetric_hinge};
+}
+
 }  // namespace
 
 StudyPhase ParseStudyPhase(const std::string& text) {
@@ -620,7 +627,7 @@ StudyPlan PlanStudy(const StudyOptions& options) {
   if (options.jobs < 1) throw std::invalid_argument("jobs must be at least 1");
   for (int i = 0; i < seeds; ++i) plan.seeds.push_back(options.seed + static_cast<uint64_t>(i));
   for (const std::string& t : plan.tracks) {
-    for (uint64_t s : plan.seeds) plan.datasets.push_back({t, plan.loops, s, "", "", options.axisymmetric_hinge});
+    for (uint64_t s : plan.seeds) plan.datasets.push_back(StudyDataset(options, t, plan.loops, s, ""));
   }
   plan.fault_cases.push_back({"none", SensorFaultPlan{}, ""});
   if (options.phase == StudyPhase::kFaults) {
@@ -644,7 +651,7 @@ StudyPlan PlanStudy(const StudyOptions& options) {
                                   SensorFaultPlanSpec(masts)});
       for (const std::string& t : plan.tracks) {
         for (uint64_t s : plan.seeds) {
-          plan.datasets.push_back({t, plan.loops, s, plan.fault_cases.back().mast_faults, "", options.axisymmetric_hinge});
+          plan.datasets.push_back(StudyDataset(options, t, plan.loops, s, plan.fault_cases.back().mast_faults));
         }
       }
     }
@@ -748,7 +755,7 @@ nlohmann::json RunStudy(const StudyOptions& options, const StudyPlan& plan,
     if (cell.estimator == "odometry") replay.estimator_parameters = nlohmann::json::object();
     const FaultCase& fault_case = plan.fault_cases[cell.fault_case];
     replay.faults = fault_case.replay_faults;
-    const DatasetKey key{cell.track, plan.loops, cell.seed, fault_case.mast_faults, "", options.axisymmetric_hinge};
+    const DatasetKey key = StudyDataset(options, cell.track, plan.loops, cell.seed, fault_case.mast_faults);
     const std::string run_dir = phase_dir + "/" + RunFolder(cell);
     const nlohmann::json cell_key = CellKey(replay, dataset_sha256.at(key));
     bool cached = false;

@@ -29,7 +29,7 @@ SimulationOptions OptionsFor(const DatasetKey& key) {
   options.track.loops = key.loops;
   options.seed = key.seed;
   options.mast_faults = ParseSensorFaultPlan(key.mast_faults, 0);
-  options.robot.mast.axisymmetric_hinge = key.axisymmetric_hinge;
+  options.robot.mast.axisymmetric_hinge = !key.per_axis_hinge;
   return options;
 }
 

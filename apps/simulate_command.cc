@@ -127,10 +127,11 @@ void AddSimulateCommand(CLI::App& app) {
                   "by the obstacle's)")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
-  cmd->add_flag("--axisymmetric-hinge", args->options.robot.mast.axisymmetric_hinge,
-               "Bend the mast hinges with an axisymmetric spring (torque k theta in any direction) instead of "
-               "Bullet's per-axis springs, which give a mast pressed flat four stable directions; calibration "
-               "spins (--place) always do; recorded in the dataset");
+  cmd->add_flag("--per-axis-hinge", [args](int64_t) { args->options.robot.mast.axisymmetric_hinge = false; },
+                "Bend the mast hinges with Bullet's per-axis springs (as RM3_gazebo) instead of the axisymmetric "
+                "spring (torque k theta in any direction); a mast pressed flat then has four stable directions; "
+                "recorded in the dataset")
+      ->excludes(cmd->get_option("--place"));
   cmd->add_option("--mast-faults", args->mast_faults,
                   "Mechanical mast faults to simulate: kind:whisker@start_s,... with kind broken (the spring is "
                   "gone: the mast hangs loose) or stuck (the hinge is seized); recorded in the dataset");

@@ -163,9 +163,9 @@ void AddStudyCommand(CLI::App& app) {
                 "No snapshots or charts (they need OSMesa)");
   cmd->add_flag("--rerun", [args](int64_t) { args->options.reuse_results = false; },
                 "Replay every cell again instead of reusing complete results of this build");
-  cmd->add_flag("--axisymmetric-hinge", args->options.axisymmetric_hinge,
-                "Record the datasets with axisymmetric mast hinges (simulate --axisymmetric-hinge; "
-                "the calibration phase always does), in files of their own");
+  cmd->add_flag("--per-axis-hinge", args->options.per_axis_hinge,
+                "Record the datasets with Bullet's per-axis mast hinge springs (simulate --per-axis-hinge; "
+                "not the calibration spins), in files of their own");
   cmd->add_flag("--resimulate", args->resimulate, "Simulate every dataset again instead of reusing recordings");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress output");
   cmd->callback([args] { RunStudyCommand(*args); });

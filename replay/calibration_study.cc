@@ -134,7 +134,7 @@ DatasetKey SpinDataset(const CalibrationStudyOptions& options, const std::string
   return {"spin", 1, options.seed, "", place};
 }
 DatasetKey TrackDataset(const CalibrationStudyOptions& options, const std::string& track) {
-  return {track, options.loops, options.seed, "", "", true};
+  return {track, options.loops, options.seed, "", ""};
 }
 
 }  // namespace

@@ -7,8 +7,7 @@
 //  2. gate the core SLAM's loop closures by the recognition test with the
 //     calibrated threshold, with no gating, and with hand-picked thresholds
 //     from too small to too large (its Fig. 10: no closures versus false
-//     ones), on the eight and the random track, recorded with the spins'
-//     axisymmetric hinges (MastOptions::axisymmetric_hinge).
+//     ones), on the eight and the random track.
 //
 // `whiskerbench study --phase calibration`. Outputs under
 // <output_dir>/calibration/: study.json, report.md, places/<place>/ (each

@@ -518,7 +518,7 @@ std::string ReportMarkdown(const StudyPlan& plan, const nlohmann::json& study, b
 // its key is built, for planning and for looking it up when replaying.
 DatasetKey StudyDataset(const StudyOptions& options, const std::string& track, int loops, uint64_t seed,
                         const std::string& mast_faults) {
-  return {track, loops, seed, mast_faults, "", options.axisymmetric_hinge};
+  return {track, loops, seed, mast_faults, "", options.per_axis_hinge};
 }
 
 }  // namespace
@@ -542,8 +542,8 @@ std::string StudyPhaseName(StudyPhase phase) {
 }
 
 bool DatasetKey::operator<(const DatasetKey& other) const {
-  return std::tie(track, loops, seed, mast_faults, place, axisymmetric_hinge) <
-         std::tie(other.track, other.loops, other.seed, other.mast_faults, other.place, other.axisymmetric_hinge);
+  return std::tie(track, loops, seed, mast_faults, place, per_axis_hinge) <
+         std::tie(other.track, other.loops, other.seed, other.mast_faults, other.place, other.per_axis_hinge);
 }
 
 std::string DatasetFileName(const DatasetKey& key) {
@@ -554,7 +554,7 @@ std::string DatasetFileName(const DatasetKey& key) {
     const size_t faults = 1 + static_cast<size_t>(std::count(key.mast_faults.begin(), key.mast_faults.end(), ','));
     name += "_" + std::to_string(faults) + "masts_" + Sha256OfString(key.mast_faults).substr(0, 10);
   }
-  if (key.axisymmetric_hinge) name += "_axisymmetric";
+  if (key.per_axis_hinge) name += "_per_axis";
   return name + ".mcap";
 }
 
@@ -795,7 +795,7 @@ nlohmann::json RunStudy(const StudyOptions& options, const StudyPlan& plan,
                                  {"loops", key.loops},
                                  {"seed", key.seed},
                                  {"mast_faults", key.mast_faults},
-                                 {"axisymmetric_hinge", key.axisymmetric_hinge},
+                                 {"per_axis_hinge", key.per_axis_hinge},
                                  {"sha256", dataset_sha256.at(key)}});
   }
   study["runs"] = results;

@@ -56,9 +56,9 @@ struct StudyOptions {
   // Reuse complete results of this build in the run folders (see RunStudy).
   bool reuse_results = true;
   ReplayOptions replay;  // voxel size, zeroing, estimator parameters (configuration/estimator are set per run)
-  // Record the datasets with axisymmetric mast hinges (DatasetKey). Off: the
-  // per-axis springs the odometry is calibrated with (docs/odometry.md).
-  bool axisymmetric_hinge = false;
+  // Record the datasets with Bullet's per-axis hinge springs instead of the
+  // axisymmetric ones (MastOptions::axisymmetric_hinge), as a what-if.
+  bool per_axis_hinge = false;
 };
 
 struct DatasetKey {
@@ -70,14 +70,15 @@ struct DatasetKey {
   // A calibration spin at this place (robot_model/calibration_places.h; track
   // "spin", 1 loop); "" = the track as named.
   std::string place;
-  // The masts' hinges bend with an axisymmetric spring (MastOptions); a
-  // calibration spin always does.
-  bool axisymmetric_hinge = false;
+  // The masts' hinges bend with Bullet's per-axis springs instead of the
+  // axisymmetric spring (MastOptions::axisymmetric_hinge); never for a
+  // calibration spin.
+  bool per_axis_hinge = false;
   bool operator<(const DatasetKey& other) const;
 };
 // "<track>_<loops>loops_seed<seed>.mcap"; a calibration spin "spin_<place>_seed<seed>.mcap"; with faulty masts
-// "<track>_<loops>loops_seed<seed>_<n>masts_<10 hex of the spec's SHA-256>.mcap"; with axisymmetric hinges
-// "..._axisymmetric.mcap"
+// "<track>_<loops>loops_seed<seed>_<n>masts_<10 hex of the spec's SHA-256>.mcap"; with per-axis hinges
+// "..._per_axis.mcap"
 std::string DatasetFileName(const DatasetKey& key);
 
 // One case of the fault study: unit faults injected at replay and/or

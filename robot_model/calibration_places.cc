@@ -74,9 +74,6 @@ SimulationOptions CalibrationSpinOptions(const CalibrationPlace& place, uint64_t
   options.track.loops = 1;
   options.track.start = place.pose;
   options.track.spin_warmup_turns = 1;
-  // Masts riding a box top must repeat their readings turn after turn
-  // (whisker_mast.h, docs/place_recognition.md).
-  options.robot.mast.axisymmetric_hinge = true;
   options.arena.moving_obstacles = place.moving_obstacles;
   return options;
 }

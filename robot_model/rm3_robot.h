@@ -60,7 +60,7 @@ struct Rm3Options {
   // nothing of slip, drifts as much as the thesis robot's did after 3 loops
   // (docs/odometry.md); forward slip on flat floor is then about 6 %, lateral
   // (rolling) slip below 1 %.
-  double traction_coefficient = 0.6;
+  double traction_coefficient = 0.7;
   double traction_slip_velocity_mps = 0.045;
   double thread_friction_coefficient = 0.25;
   double thread_slip_velocity_mps = 0.01;

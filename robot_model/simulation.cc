@@ -173,6 +173,7 @@ nlohmann::json SimulationOptionsToJson(const SimulationOptions& o) {
                                 {"lx_m", o.robot.kinematics.lx_m},
                                 {"ly_m", o.robot.kinematics.ly_m}}}};
   j["whisker"] = {{"stiffness_Nm_per_rad", o.robot.mast.stiffness_Nm_per_rad},
+                  {"hinge", o.robot.mast.axisymmetric_hinge ? "axisymmetric" : "per_axis"},
                   {"mast_mass_kg", o.robot.mast.mass_kg},
                   {"mast_length_m", o.robot.layout.mast_length_m},
                   {"bottom_pivot_height_m", o.robot.layout.bottom_pivot_height_m}};
@@ -203,7 +204,6 @@ nlohmann::json SimulationOptionsToJson(const SimulationOptions& o) {
   }
   if (!o.mast_faults.faults.empty()) j["mast_faults"] = SensorFaultPlanSpec(o.mast_faults);
   if (o.robot.mast.friction != MastOptions{}.friction) j["whisker"]["friction"] = o.robot.mast.friction;
-  if (o.robot.mast.axisymmetric_hinge) j["whisker"]["hinge"] = "axisymmetric";
   return j;
 }
 

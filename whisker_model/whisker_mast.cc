@@ -96,7 +96,7 @@ Eigen::Vector2d WhiskerMast::EquilibriumRad() const {
   const btVector3 gravity_whisker = R_world_whisker.transpose() * mast_->getGravity();
   Eigen::Vector2d angles(0, 0);
   // K theta = (L/2) u(theta) x m g: a contraction (gravity stiffness m g L/2 =
-  // 0.015 N m/rad against K = 5.7), three iterations reach 1e-7 rad.
+  // 0.015 N m/rad against K = 0.5), three iterations reach 1e-6 rad.
   for (int iteration = 0; iteration < 3; ++iteration) {
     const btVector3 u = HingeRotation(angles).getColumn(2);
     const btVector3 torque = (0.5 * length_m_ * u).cross(mass_kg_ * gravity_whisker);

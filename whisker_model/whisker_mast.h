@@ -37,27 +37,26 @@ struct MastOptions {
   // kinematic (planar_move): mast forces never act back on it. On our dynamic
   // robot a 5.7 N m/rad mast lifted 45 deg over a box edge pushes back with
   // about 25 N; with the 8-10 masts a box engages, that exceeds the screws'
-  // traction (0.6 x 290 N) and the robot stalls. Measured on the circle track
+  // traction and the robot stalls. Measured on the circle track
   // (docs/whiskers.md): it strays 0.6 m or stalls from 2.0 N m/rad up, follows
-  // within 6 cm at 1.5 and 3 cm at 1.0. 1.0 leaves margin, and a 5 N tip force
-  // at 45 deg is still a firm silicone hinge.
-  double stiffness_Nm_per_rad = 1.0;
+  // within 6 cm at 1.5 and 3 cm at 1.0. 0.5 is the value the odometry
+  // calibration settled on together with the traction (docs/odometry.md): the
+  // masts' push on the robot at the boxes is part of what makes the screws
+  // slip. A 45 deg deflection still needs 2.6 N at the tip.
+  double stiffness_Nm_per_rad = 0.5;
   // How the spring acts. A silicone hinge is axisymmetric: torque k theta
   // about the axis that tilts the mast back, theta its angle off the rest
-  // axis in any direction (then the spring is an applied torque,
-  // ApplySpringTorque, and Spring2 keeps only the damping). Bullet's Spring2
-  // springs act on the two joint angles (a, b) of u = Rx(a) Ry(b) z instead,
-  // equal only to second order: at 0.8 rad they bend a mast 5 % less on the
-  // diagonal, and one pressed onto a box top gets four stable directions
-  // along the joint axes and takes whichever its history leads it to
-  // (docs/place_recognition.md). The thesis tracks still use those springs:
-  // the axisymmetric hinge moves their odometry error (U-shape 1.42 -> 1.70
-  // times the thesis's, line 1.20 -> 0.86; docs/odometry.md), whose
-  // calibration has to be redone first. Calibration spins use it.
-  bool axisymmetric_hinge = false;
+  // axis in any direction (the spring is then an applied torque,
+  // ApplySpringTorque, and Spring2 keeps only the damping). false: Bullet's
+  // Spring2 springs on the two joint angles (a, b) of u = Rx(a) Ry(b) z, as
+  // RM3_gazebo has them; they agree only to second order: at 0.8 rad they bend
+  // a mast 5 % less on the diagonal, and one pressed onto a box top gets four
+  // stable directions along the joint axes and takes whichever its history
+  // leads it to, so its readings differ from pass to pass (docs/whiskers.md).
+  bool axisymmetric_hinge = true;
   // Damping as a ratio of critical. RM3_gazebo's 2.0 N m s/rad is far above the
   // clamp I/dt = 0.15 (whisker.md section 6): we damp critically, so a released
-  // mast settles within a few periods (31 Hz natural frequency) without ringing.
+  // mast settles within a few periods (22 Hz natural frequency at K = 0.5) without ringing.
   double damping_ratio = 1.0;
   // Hard stops of the silicone housing; RM3_gazebo's limits are +-pi/2, the
   // housing stops a real mast earlier.

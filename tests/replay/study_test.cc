@@ -90,17 +90,17 @@ TEST_F(StudyPlanTest, TheFaultStudyRunsS2WithNoneFourEightSixteenFaultyWhiskersA
   EXPECT_NE(DatasetFileName(plan.datasets.back()), DatasetFileName(plan.datasets.front()));
 }
 
-TEST_F(StudyPlanTest, WithAxisymmetricHingesEveryRecordingOfTheStudyHasThemAndAFileOfItsOwn) {
+TEST_F(StudyPlanTest, WithPerAxisHingesEveryRecordingOfTheStudyHasThemAndAFileOfItsOwn) {
   StudyOptions options = Options(StudyPhase::kFaults);
-  options.axisymmetric_hinge = true;
+  options.per_axis_hinge = true;
   const StudyPlan plan = PlanStudy(options);
   ASSERT_EQ(plan.datasets.size(), 8u);  // four tracks, healthy and with faulty masts
   for (const DatasetKey& key : plan.datasets) {
-    EXPECT_TRUE(key.axisymmetric_hinge) << DatasetFileName(key);
+    EXPECT_TRUE(key.per_axis_hinge) << DatasetFileName(key);
     const std::string name = DatasetFileName(key);
-    EXPECT_EQ(name.substr(name.size() - std::string("_axisymmetric.mcap").size()), "_axisymmetric.mcap");
+    EXPECT_EQ(name.substr(name.size() - std::string("_per_axis.mcap").size()), "_per_axis.mcap");
   }
-  EXPECT_FALSE(PlanStudy(Options(StudyPhase::kFaults)).datasets.back().axisymmetric_hinge);
+  EXPECT_FALSE(PlanStudy(Options(StudyPhase::kFaults)).datasets.back().per_axis_hinge);
 }
 
 TEST(DatasetFileNameTest, NamesARecordingByTrackLoopsAndSeedAndByItsFaultyMastsOrItsCalibrationPlace) {
@@ -110,7 +110,7 @@ TEST(DatasetFileNameTest, NamesARecordingByTrackLoopsAndSeedAndByItsFaultyMastsO
   EXPECT_EQ(masts.size(), std::string("circle_3loops_seed1_2masts_0123456789.mcap").size()) << masts;
   EXPECT_NE(masts, DatasetFileName({"circle", 3, 1, "broken:12@30.5,stuck:40@11", ""}));
   EXPECT_EQ(DatasetFileName({"spin", 1, 2, "", "B1"}), "spin_B1_seed2.mcap");
-  EXPECT_EQ(DatasetFileName({"eight", 3, 1, "", "", true}), "eight_3loops_seed1_axisymmetric.mcap");
+  EXPECT_EQ(DatasetFileName({"eight", 3, 1, "", "", true}), "eight_3loops_seed1_per_axis.mcap");
 }
 
 TEST_F(StudyPlanTest, RejectsAnUnknownTrackConfigurationOrEstimatorBeforeAnyWork) {
@@ -167,7 +167,8 @@ TEST(CalibrationStudyTest, RecordsOneSpinPerPlaceAndEachTrackOnceAndRejectsAnUnk
   const std::vector<DatasetKey> keys = CalibrationStudyDatasets(options);
   ASSERT_EQ(keys.size(), 8u + 2u);
   EXPECT_EQ(DatasetFileName(keys.front()), "spin_B1_seed1.mcap");
-  EXPECT_EQ(DatasetFileName(keys.back()), "random_3loops_seed1_axisymmetric.mcap");
+  // The tracks are the other studies' recordings of them.
+  EXPECT_EQ(DatasetFileName(keys.back()), "random_3loops_seed1.mcap");
   options.places = {"B1", "X9"};
   EXPECT_THROW(CalibrationStudyDatasets(options), std::invalid_argument);
 }

@@ -134,10 +134,11 @@ TEST(Simulation, ABrokenSideMastHangsDownFromItsStartTimeAndIsRecordedInTheParam
     if (frame.stamp_ns > 3000000000) after_rad = angle_rad;
     healthy_max_rad = std::max(healthy_max_rad, frame.deflection_rad[kHealthySideMast].norm());
   });
-  // Rest direction 57 deg off straight down (tilt 2.15 rad about x); loose, it hangs down.
-  EXPECT_LT(before_rad, 0.02);
+  // Rest direction 57 deg off straight down (tilt 2.15 rad about x): the
+  // spring holds it there but for a gravity sag of 0.024 rad; loose, it hangs down.
+  EXPECT_LT(before_rad, 0.04);
   EXPECT_NEAR(after_rad, M_PI - 2.15, 0.1);
-  EXPECT_LT(healthy_max_rad, 0.02);
+  EXPECT_LT(healthy_max_rad, 0.04);
   EXPECT_EQ(SimulationOptionsToJson(options)["mast_faults"], "broken:59@1");
   const SimulationOptions healthy;
   EXPECT_FALSE(SimulationOptionsToJson(healthy).contains("mast_faults"));

@@ -76,7 +76,7 @@ TEST(WhiskerMast, ReleasedMastReturnsToRest) {
   MastRig rig(0.0);
   for (int i = 0; i < 1000; ++i) rig.StepWithTipForce(1.0);
   ASSERT_GT(std::acos(rig.mast->MastDirWhisker().z()), 0.1);
-  for (int i = 0; i < 1000; ++i) rig.world.Step();  // one second, critically damped at 31 Hz
+  for (int i = 0; i < 1000; ++i) rig.world.Step();  // one second, critically damped at 22 Hz
   EXPECT_LT(std::acos(std::min(1.0, rig.mast->MastDirWhisker().z())), 1e-3);
   EXPECT_TRUE(rig.mast->IsSettled());
 }
@@ -123,7 +123,7 @@ struct TiltedMastRig {
 TEST(WhiskerMast, ABrokenMastLosesItsSpringAndHangsStraightDown) {
   TiltedMastRig rig;
   for (int i = 0; i < 1000; ++i) rig.world.Step();
-  ASSERT_NEAR(rig.AngleFromDownRad(), M_PI / 4, 0.02);  // the spring holds it (sag 0.01 rad)
+  ASSERT_NEAR(rig.AngleFromDownRad(), M_PI / 4, 0.04);  // the spring holds it (gravity sag 0.02 rad)
   rig.mast->Break(rig.world);
   EXPECT_TRUE(rig.mast->faulty());
   EXPECT_EQ(rig.mast->stiffness_Nm_per_rad(), 0.0);

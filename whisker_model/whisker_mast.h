@@ -56,7 +56,7 @@ struct MastOptions {
   bool axisymmetric_hinge = true;
   // Damping as a ratio of critical. RM3_gazebo's 2.0 N m s/rad is far above the
   // clamp I/dt = 0.15 (whisker.md section 6): we damp critically, so a released
-  // mast settles within a few periods (22 Hz natural frequency at K = 0.5) without ringing.
+  // mast settles within a few periods (9 Hz natural frequency at K = 0.5) without ringing.
   double damping_ratio = 1.0;
   // Hard stops of the silicone housing; RM3_gazebo's limits are +-pi/2, the
   // housing stops a real mast earlier.
@@ -84,7 +84,7 @@ struct MastOptions {
   // breakaway torque. It holds any angle against gravity on the mast (at most
   // 0.015 N m: 3 mrad at 5 N m/rad) and turns, springing back only by
   // 0.3 / 5 = 0.06 rad, under a tip force above 0.3 / 0.15 = 2 N, far below
-  // what the screws push with (0.6 x 290 N), so it cannot stall the robot.
+  // what the screws push with (0.7 x 290 N), so it cannot stall the robot.
   // (A torque-capped motor, Bullet's own friction row, let the mast creep
   // 0.04 rad/s under half the breakaway torque: the solver never quite holds it.)
   double stuck_breakaway_torque_Nm = 0.3;

@@ -76,7 +76,7 @@ TEST(WhiskerMast, ReleasedMastReturnsToRest) {
   MastRig rig(0.0);
   for (int i = 0; i < 1000; ++i) rig.StepWithTipForce(1.0);
   ASSERT_GT(std::acos(rig.mast->MastDirWhisker().z()), 0.1);
-  for (int i = 0; i < 1000; ++i) rig.world.Step();  // one second, critically damped at 22 Hz
+  for (int i = 0; i < 1000; ++i) rig.world.Step();  // one second, critically damped at 9 Hz
   EXPECT_LT(std::acos(std::min(1.0, rig.mast->MastDirWhisker().z())), 1e-3);
   EXPECT_TRUE(rig.mast->IsSettled());
 }

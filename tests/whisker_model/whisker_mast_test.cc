@@ -72,6 +72,25 @@ TEST(WhiskerMast, AnAxisymmetricHingeBendsAsFarInEveryDirectionAndTowardsThePush
   }
 }
 
+// The what-if (simulate --per-axis-hinge): Spring2's springs on the two joint
+// angles agree with the axisymmetric hinge along a joint axis only, and bend
+// the mast less and off the push on the diagonal.
+TEST(WhiskerMast, PerAxisHingeSpringsBendTheMastLessAndOffThePushOnTheDiagonal) {
+  MastOptions options;
+  options.axisymmetric_hinge = false;
+  const double force_N = 0.8 * options.stiffness_Nm_per_rad / 0.15;
+  auto bend = [&](double direction_rad) {
+    MastRig rig(0.0, options);
+    for (int i = 0; i < 3000; ++i) rig.StepWithTipForce(force_N, direction_rad);
+    return rig.mast->MastDirWhisker();
+  };
+  const Eigen::Vector3d along_axis = bend(0.0);
+  EXPECT_NEAR(std::acos(along_axis.z()), 0.8, 0.002);
+  const Eigen::Vector3d diagonal = bend(M_PI / 4);
+  EXPECT_NEAR(std::acos(diagonal.z()), 0.760, 0.005);
+  EXPECT_GT(std::abs(std::atan2(diagonal.y(), diagonal.x()) - M_PI / 4), 0.03);  // about 3 deg off
+}
+
 TEST(WhiskerMast, ReleasedMastReturnsToRest) {
   MastRig rig(0.0);
   for (int i = 0; i < 1000; ++i) rig.StepWithTipForce(1.0);

@@ -56,17 +56,22 @@ TEST(WhiskerMast, TipForceSettlesWithinFivePercentOfTheStaticAngle) {
   EXPECT_GT(rig.mast->MastDirWhisker().x(), 0.0);
 }
 
+// The mast's direction once a fresh rig has pushed its tip for 3 s with the
+// force that would bend it 0.8 rad (as on a box top) about the hinge.
+Eigen::Vector3d MastDirBentTowards(const MastOptions& options, double direction_rad) {
+  const double force_N = 0.8 * options.stiffness_Nm_per_rad / 0.15;
+  MastRig rig(0.0, options);
+  for (int i = 0; i < 3000; ++i) rig.StepWithTipForce(force_N, direction_rad);
+  return rig.mast->MastDirWhisker();
+}
+
 // A silicone hinge bends alike in every direction: theta = F L / k along a
-// joint axis and between the two, and towards the push. (Bullet's per-axis
-// springs bend 0.760 rad, 3 deg off, on the diagonal here.)
+// joint axis and between the two, and towards the push.
 TEST(WhiskerMast, AnAxisymmetricHingeBendsAsFarInEveryDirectionAndTowardsThePush) {
   MastOptions options;
   options.axisymmetric_hinge = true;
-  const double force_N = 0.8 * options.stiffness_Nm_per_rad / 0.15;  // 0.8 rad, as on a box top
   for (const double direction_rad : {0.0, M_PI / 4, 3 * M_PI / 4, -M_PI / 3}) {
-    MastRig rig(0.0, options);
-    for (int i = 0; i < 3000; ++i) rig.StepWithTipForce(force_N, direction_rad);
-    const Eigen::Vector3d u = rig.mast->MastDirWhisker();
+    const Eigen::Vector3d u = MastDirBentTowards(options, direction_rad);
     EXPECT_NEAR(std::acos(u.z()), 0.8, 0.002) << "direction " << direction_rad;
     EXPECT_NEAR(std::atan2(u.y(), u.x()), direction_rad, 0.002) << "direction " << direction_rad;
   }
@@ -78,15 +83,9 @@ TEST(WhiskerMast, AnAxisymmetricHingeBendsAsFarInEveryDirectionAndTowardsThePush
 TEST(WhiskerMast, PerAxisHingeSpringsBendTheMastLessAndOffThePushOnTheDiagonal) {
   MastOptions options;
   options.axisymmetric_hinge = false;
-  const double force_N = 0.8 * options.stiffness_Nm_per_rad / 0.15;
-  auto bend = [&](double direction_rad) {
-    MastRig rig(0.0, options);
-    for (int i = 0; i < 3000; ++i) rig.StepWithTipForce(force_N, direction_rad);
-    return rig.mast->MastDirWhisker();
-  };
-  const Eigen::Vector3d along_axis = bend(0.0);
+  const Eigen::Vector3d along_axis = MastDirBentTowards(options, 0.0);
   EXPECT_NEAR(std::acos(along_axis.z()), 0.8, 0.002);
-  const Eigen::Vector3d diagonal = bend(M_PI / 4);
+  const Eigen::Vector3d diagonal = MastDirBentTowards(options, M_PI / 4);
   EXPECT_NEAR(std::acos(diagonal.z()), 0.760, 0.005);
   EXPECT_GT(std::abs(std::atan2(diagonal.y(), diagonal.x()) - M_PI / 4), 0.03);  // about 3 deg off
 }

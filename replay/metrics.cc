@@ -3,6 +3,8 @@
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
 #include <algorithm>
+#include <deque>
+#include <limits>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -59,24 +61,33 @@ size_t NearestIndex(const std::vector<double>& stamps_s, double target_s, double
   return best;
 }
 
-// Fits p_reference ~ scale * R * p_estimate + t (Umeyama 1991, eqs. 34-43)
-// over the columns of 'estimate' and 'reference' (m x n, one point per
-// column, m = 2 or 3) with Eigen::umeyama. Returns [scale*R t; 0 1].
-// Dynamic-size matrices: with fixed 2-D sizes GCC 12 warns (a false positive,
-// -Wstringop-overread) inside Eigen's vectorised Umeyama.
-Eigen::MatrixXd Umeyama(const Eigen::MatrixXd& estimate, const Eigen::MatrixXd& reference,
-                        bool with_scale) {
-  const Eigen::Index m = estimate.rows();
-  // Eigen::umeyama has no degeneracy check (evaluation.md section 8): the fit
-  // is unique only if rank(Sigma_xy) >= m - 1 (eq. 38 covariance).
-  const Eigen::MatrixXd x = estimate.colwise() - estimate.rowwise().mean();
-  const Eigen::MatrixXd y = reference.colwise() - reference.rowwise().mean();
-  const Eigen::MatrixXd covariance = y * x.transpose() / double(x.cols());
-  const Eigen::VectorXd singular_values =
-      Eigen::JacobiSVD<Eigen::MatrixXd>(covariance).singularValues();
+// Fits p_reference ~ scale * R * p_estimate + t (Umeyama 1991, eqs. 34-43) over
+// the first m coordinates (m = 2 or 3) of the pairs' positions, in two passes
+// (means, then covariance). Returns [scale*R t; 0 1] as an (m+1)x(m+1) matrix.
+Eigen::MatrixXd Umeyama(const PosePairs& pairs, Eigen::Index m, bool with_scale) {
+  const double n = static_cast<double>(pairs.size());
+  Eigen::VectorXd estimate_mean = Eigen::VectorXd::Zero(m), reference_mean = Eigen::VectorXd::Zero(m);
+  pairs.ForEach([&](const StampedPose& reference, const StampedPose& estimate) {
+    estimate_mean += estimate.T_world_robot.translation().head(m);
+    reference_mean += reference.T_world_robot.translation().head(m);
+  });
+  estimate_mean /= n;
+  reference_mean /= n;
+  Eigen::MatrixXd covariance = Eigen::MatrixXd::Zero(m, m);  // eq. 38
+  double estimate_variance = 0.0;                            // eq. 36
+  pairs.ForEach([&](const StampedPose& reference, const StampedPose& estimate) {
+    const Eigen::VectorXd x = estimate.T_world_robot.translation().head(m) - estimate_mean;
+    const Eigen::VectorXd y = reference.T_world_robot.translation().head(m) - reference_mean;
+    covariance += y * x.transpose();
+    estimate_variance += x.squaredNorm();
+  });
+  covariance /= n;
+  estimate_variance /= n;
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(covariance, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  // The fit is unique only if rank(Sigma_xy) >= m - 1 (evaluation.md section 8).
   Eigen::Index rank = 0;
   for (Eigen::Index k = 0; k < m; ++k) {
-    if (singular_values(k) > kRelativeRankTolerance * singular_values(0)) ++rank;
+    if (svd.singularValues()(k) > kRelativeRankTolerance * svd.singularValues()(0)) ++rank;
   }
   if (rank < m - 1) {
     throw std::runtime_error(
@@ -84,8 +95,165 @@ Eigen::MatrixXd Umeyama(const Eigen::MatrixXd& estimate, const Eigen::MatrixXd& 
         "-D is degenerate (covariance rank " + std::to_string(rank) + "); expected at least " +
         (m == 3 ? std::string("3 non-collinear") : std::string("2 distinct")) + " positions");
   }
-  // Pitfall: with_scaling defaults to true (Sim) in Eigen; always pass it.
-  return Eigen::umeyama(estimate, reference, with_scale);
+  // Eqs. 39-43: a reflection in U V^T is undone on the smallest singular value.
+  Eigen::VectorXd S = Eigen::VectorXd::Ones(m);
+  if (svd.matrixU().determinant() * svd.matrixV().determinant() < 0.0) S(m - 1) = -1.0;
+  const Eigen::MatrixXd R = svd.matrixU() * S.asDiagonal() * svd.matrixV().transpose();
+  const double scale = with_scale ? svd.singularValues().dot(S) / estimate_variance : 1.0;
+  Eigen::MatrixXd similarity = Eigen::MatrixXd::Identity(m + 1, m + 1);
+  similarity.topLeftCorner(m, m) = scale * R;
+  similarity.topRightCorner(m, 1) = reference_mean - scale * R * estimate_mean;
+  return similarity;
+}
+
+// The value of 0-based rank `rank` in ascending order among the errors, of
+// which `count` lie in [lo, hi] and `below` below lo. Narrows [lo, hi] to the
+// histogram bin holding the rank (bins are contiguous value ranges, as the bin
+// index is monotone in the value) until the errors in it can be held.
+double ValueAtRank(const ErrorStream& errors, size_t rank, double lo, double hi, size_t count) {
+  constexpr int kBins = 4096;
+  size_t below = 0;
+  while (count > kMaxErrorsHeld && lo < hi) {
+    std::vector<size_t> counts(kBins, 0);
+    std::vector<double> bin_min(kBins, hi), bin_max(kBins, lo);
+    size_t below_lo = 0;
+    errors([&](double e) {
+      if (e < lo) ++below_lo;
+      if (e < lo || e > hi) return;
+      const size_t b = std::min<size_t>(kBins - 1, static_cast<size_t>((e - lo) / (hi - lo) * kBins));
+      ++counts[b];
+      bin_min[b] = std::min(bin_min[b], e);
+      bin_max[b] = std::max(bin_max[b], e);
+    });
+    below = below_lo;
+    size_t b = 0;
+    while (below + counts[b] <= rank) below += counts[b++];
+    lo = bin_min[b];
+    hi = bin_max[b];
+    count = counts[b];
+  }
+  if (lo == hi) return lo;
+  std::vector<double> held;
+  held.reserve(count);
+  errors([&](double e) {
+    if (e >= lo && e <= hi) held.push_back(e);
+  });
+  const auto at = held.begin() + static_cast<std::ptrdiff_t>(rank - below);
+  std::nth_element(held.begin(), at, held.end());
+  return *at;
+}
+
+// Eq. 1 and the centralized RMSE from the start to each end in `ends_s`, and
+// over each loop alone, in two passes (centroids, then squared errors). A pair
+// belongs to the first loop whose end is at or after its stamp; pairs after
+// the last end are not scored. Ends are not checked here.
+std::vector<LoopErrors> ThesisErrorsPerLoop(const PosePairs& pairs, const std::vector<double>& ends_s) {
+  struct Sums {
+    Eigen::Vector2d reference = Eigen::Vector2d::Zero();
+    Eigen::Vector2d estimate = Eigen::Vector2d::Zero();
+    size_t n = 0;
+    void Add(const Eigen::Vector2d& p1, const Eigen::Vector2d& p2) {
+      reference += p1;
+      estimate += p2;
+      ++n;
+    }
+  };
+  const size_t loops = ends_s.size();
+  const auto xy = [](const StampedPose& pose) -> Eigen::Vector2d { return pose.T_world_robot.translation().head<2>(); };
+  std::vector<Sums> up_to(loops), only(loops);
+  Sums running;
+  size_t loop = 0;
+  pairs.ForEach([&](const StampedPose& reference, const StampedPose& estimate) {
+    for (; loop < loops && reference.stamp_s > ends_s[loop]; ++loop) up_to[loop] = running;
+    if (loop == loops) return;
+    running.Add(xy(reference), xy(estimate));
+    only[loop].Add(xy(reference), xy(estimate));
+  });
+  for (; loop < loops; ++loop) up_to[loop] = running;
+  for (size_t k = 0; k < loops; ++k) {
+    if (only[k].n == 0) {
+      throw std::invalid_argument("ComputeThesisErrorsPerLoop: loop " + std::to_string(k) + " (up to " +
+                                  std::to_string(ends_s[k]) + " s) holds no associated pose; expected at least one");
+    }
+  }
+  // The centroids as the paths' means (thesis Figure 14), then the squared errors.
+  struct Centroids {
+    Eigen::Vector2d reference, estimate;
+    explicit Centroids(const Sums& s) : reference(s.reference / double(s.n)), estimate(s.estimate / double(s.n)) {}
+  };
+  std::vector<Centroids> up_to_centroids, only_centroids;
+  for (size_t k = 0; k < loops; ++k) {
+    up_to_centroids.emplace_back(up_to[k]);
+    only_centroids.emplace_back(only[k]);
+  }
+  struct Squares {
+    double sum = 0.0, centralized = 0.0;
+    void Add(const Centroids& c, const Eigen::Vector2d& p1, const Eigen::Vector2d& p2, double d2) {
+      sum += d2;
+      centralized += ((p1 - c.reference) - (p2 - c.estimate)).squaredNorm();
+    }
+  };
+  std::vector<Squares> up_to_squares(loops), only_squares(loops);
+  loop = 0;
+  pairs.ForEach([&](const StampedPose& reference, const StampedPose& estimate) {
+    while (loop < loops && reference.stamp_s > ends_s[loop]) ++loop;
+    if (loop == loops) return;
+    const Eigen::Vector2d p1 = xy(reference), p2 = xy(estimate);
+    const double d2 = (p1 - p2).squaredNorm();
+    for (size_t k = loop; k < loops; ++k) up_to_squares[k].Add(up_to_centroids[k], p1, p2, d2);
+    only_squares[loop].Add(only_centroids[loop], p1, p2, d2);
+  });
+  const auto errors = [](const Squares& q, size_t n) {
+    ThesisErrors e;
+    e.count = n;
+    e.rmse_m = std::sqrt(q.sum / double(n));
+    e.centralized_rmse_m = std::sqrt(q.centralized / double(n));
+    return e;
+  };
+  std::vector<LoopErrors> result(loops);
+  for (size_t k = 0; k < loops; ++k) {
+    result[k].end_stamp_s = ends_s[k];
+    result[k].up_to_loop_end = errors(up_to_squares[k], up_to[k].n);
+    result[k].loop_only = errors(only_squares[k], only[k].n);
+  }
+  return result;
+}
+
+// The APE of one pair after `alignment` (ApeResult's transform and scale).
+double ApeError(const ApeResult& alignment, bool project_to_xy, const StampedPose& reference,
+                const StampedPose& estimate) {
+  const Eigen::Vector3d aligned = alignment.T_reference_estimate.linear() *
+                                      (alignment.scale * estimate.T_world_robot.translation()) +
+                                  alignment.T_reference_estimate.translation();
+  Eigen::Vector3d difference = aligned - reference.T_world_robot.translation();
+  if (project_to_xy) difference.z() = 0.0;
+  return difference.norm();
+}
+
+// The pairs (i, i + delta) of evo's filters.filter_pairs_by_index, visited as
+// (reference_i, reference_j, estimate_i, estimate_j), holding delta + 1 poses.
+void ForEachRpePair(const PosePairs& pairs, const RpeOptions& options,
+                    const std::function<void(const Eigen::Isometry3d&, const Eigen::Isometry3d&,
+                                             const Eigen::Isometry3d&, const Eigen::Isometry3d&)>& visit) {
+  const size_t delta = static_cast<size_t>(options.delta_frames);
+  const size_t step = options.all_pairs ? 1 : delta;
+  std::deque<std::pair<Eigen::Isometry3d, Eigen::Isometry3d>> window;  // (reference, estimate) of j - delta .. j
+  size_t j = 0;
+  pairs.ForEach([&](const StampedPose& reference, const StampedPose& estimate) {
+    window.emplace_back(reference.T_world_robot, estimate.T_world_robot);
+    if (window.size() > delta + 1) window.pop_front();
+    if (j >= delta && (j - delta) % step == 0) {
+      visit(window.front().first, window.back().first, window.front().second, window.back().second);
+    }
+    ++j;
+  });
+}
+
+double RpeError(const Eigen::Isometry3d& Q_i, const Eigen::Isometry3d& Q_j, const Eigen::Isometry3d& P_i,
+                const Eigen::Isometry3d& P_j) {
+  const Eigen::Isometry3d Q_rel = Q_i.inverse() * Q_j;
+  const Eigen::Isometry3d P_rel = P_i.inverse() * P_j;
+  return (Q_rel.inverse() * P_rel).translation().norm();
 }
 
 }  // namespace
@@ -140,73 +308,55 @@ AssociatedTrajectories AssociateByStamp(const Trajectory& reference, const Traje
   return pairs;
 }
 
+TrajectoryPairs::TrajectoryPairs(const Trajectory& reference, const Trajectory& estimate, const char* who)
+    : reference_(reference), estimate_(estimate) {
+  CheckPairs(reference, estimate, who);
+}
+
+void TrajectoryPairs::ForEach(const Visitor& visit) const {
+  for (size_t i = 0; i < reference_.size(); ++i) visit(reference_[i], estimate_[i]);
+}
+
 ErrorStatistics ComputeErrorStatistics(const std::vector<double>& errors_m) {
-  if (errors_m.empty()) {
-    throw std::invalid_argument("ComputeErrorStatistics: no errors; expected at least one");
-  }
-  const double n = static_cast<double>(errors_m.size());
+  return ComputeStreamedErrorStatistics([&errors_m](const std::function<void(double)>& visit) {
+    for (double e : errors_m) visit(e);
+  });
+}
+
+ErrorStatistics ComputeStreamedErrorStatistics(const ErrorStream& errors_m) {
   ErrorStatistics stats;
-  stats.count = errors_m.size();
   double sum = 0.0;
-  for (double e : errors_m) {
+  stats.min_m = std::numeric_limits<double>::infinity();
+  stats.max_m = -std::numeric_limits<double>::infinity();
+  errors_m([&](double e) {
+    ++stats.count;
     sum += e;
     stats.sse_m2 += e * e;
+    stats.min_m = std::min(stats.min_m, e);
+    stats.max_m = std::max(stats.max_m, e);
+  });
+  if (stats.count == 0) {
+    throw std::invalid_argument("ComputeErrorStatistics: no errors; expected at least one");
   }
+  const double n = static_cast<double>(stats.count);
   stats.mean_m = sum / n;
   stats.rmse_m = std::sqrt(stats.sse_m2 / n);
   // Two-pass population variance, as numpy.std computes it.
   double squared_deviations = 0.0;
-  for (double e : errors_m) squared_deviations += (e - stats.mean_m) * (e - stats.mean_m);
+  errors_m([&](double e) { squared_deviations += (e - stats.mean_m) * (e - stats.mean_m); });
   stats.std_m = std::sqrt(squared_deviations / n);
-  const auto [min_it, max_it] = std::minmax_element(errors_m.begin(), errors_m.end());
-  stats.min_m = *min_it;
-  stats.max_m = *max_it;
-
-  std::vector<double> sorted = errors_m;
-  const size_t middle = sorted.size() / 2;
-  std::nth_element(sorted.begin(), sorted.begin() + middle, sorted.end());
-  stats.median_m = sorted[middle];
-  if (sorted.size() % 2 == 0) {
-    // The lower middle value is the largest of the lower half.
-    const double lower = *std::max_element(sorted.begin(), sorted.begin() + middle);
-    stats.median_m = (lower + stats.median_m) / 2.0;
+  // numpy.median: the middle value, or the mean of the two middle values.
+  const size_t middle = stats.count / 2;
+  stats.median_m = ValueAtRank(errors_m, middle, stats.min_m, stats.max_m, stats.count);
+  if (stats.count % 2 == 0) {
+    stats.median_m = (ValueAtRank(errors_m, middle - 1, stats.min_m, stats.max_m, stats.count) + stats.median_m) / 2.0;
   }
   return stats;
 }
 
-namespace {
-
-// Eq. 1 and the centralized RMSE over the pairs [begin, end) (ascending, non-empty).
-ThesisErrors ThesisErrorsOver(const Trajectory& reference, const Trajectory& estimate, size_t begin, size_t end) {
-  const size_t n = end - begin;
-  Eigen::Vector2d reference_centroid = Eigen::Vector2d::Zero();
-  Eigen::Vector2d estimate_centroid = Eigen::Vector2d::Zero();
-  for (size_t i = begin; i < end; ++i) {
-    reference_centroid += reference[i].T_world_robot.translation().head<2>();
-    estimate_centroid += estimate[i].T_world_robot.translation().head<2>();
-  }
-  reference_centroid /= double(n);
-  estimate_centroid /= double(n);
-
-  double sum_squared = 0.0, sum_squared_centralized = 0.0;
-  for (size_t i = begin; i < end; ++i) {
-    const Eigen::Vector2d p1 = reference[i].T_world_robot.translation().head<2>();
-    const Eigen::Vector2d p2 = estimate[i].T_world_robot.translation().head<2>();
-    sum_squared += (p1 - p2).squaredNorm();
-    sum_squared_centralized += ((p1 - reference_centroid) - (p2 - estimate_centroid)).squaredNorm();
-  }
-  ThesisErrors errors;
-  errors.count = n;
-  errors.rmse_m = std::sqrt(sum_squared / double(n));
-  errors.centralized_rmse_m = std::sqrt(sum_squared_centralized / double(n));
-  return errors;
-}
-
-}  // namespace
-
 ThesisErrors ComputeThesisErrors(const Trajectory& reference, const Trajectory& estimate) {
-  CheckPairs(reference, estimate, "ComputeThesisErrors");
-  return ThesisErrorsOver(reference, estimate, 0, reference.size());
+  const TrajectoryPairs pairs(reference, estimate, "ComputeThesisErrors");
+  return ThesisErrorsPerLoop(pairs, {std::numeric_limits<double>::infinity()}).front().up_to_loop_end;
 }
 
 double ImprovementOverOdometryPercent(double odometry_error_m, double estimate_error_m) {
@@ -223,13 +373,18 @@ double ImprovementOverOdometryPercent(double odometry_error_m, double estimate_e
 std::vector<LoopErrors> ComputeThesisErrorsPerLoop(const Trajectory& reference,
                                                    const Trajectory& estimate,
                                                    const std::vector<double>& loop_end_stamps_s) {
-  CheckPairs(reference, estimate, "ComputeThesisErrorsPerLoop");
+  return ComputeThesisErrorsPerLoop(TrajectoryPairs(reference, estimate, "ComputeThesisErrorsPerLoop"),
+                                    loop_end_stamps_s);
+}
+
+std::vector<LoopErrors> ComputeThesisErrorsPerLoop(const PosePairs& pairs, const std::vector<double>& loop_end_stamps_s) {
+  if (pairs.size() == 0) {
+    throw std::invalid_argument("ComputeThesisErrorsPerLoop: no poses; expected at least one pair");
+  }
   if (loop_end_stamps_s.empty()) {
     throw std::invalid_argument(
         "ComputeThesisErrorsPerLoop: no loop end stamps; expected one per loop");
   }
-  std::vector<LoopErrors> loops;
-  size_t loop_begin = 0;  // first pair of the current loop
   for (size_t k = 0; k < loop_end_stamps_s.size(); ++k) {
     const double end_s = loop_end_stamps_s[k];
     if (!std::isfinite(end_s) || (k > 0 && !(end_s > loop_end_stamps_s[k - 1]))) {
@@ -237,92 +392,71 @@ std::vector<LoopErrors> ComputeThesisErrorsPerLoop(const Trajectory& reference,
                                   " end stamp " + std::to_string(end_s) +
                                   " s; expected finite, strictly increasing loop end stamps");
     }
-    size_t loop_end = loop_begin;  // one past the last pair of this loop
-    while (loop_end < reference.size() && reference[loop_end].stamp_s <= end_s) ++loop_end;
-    if (loop_end == loop_begin) {
-      throw std::invalid_argument("ComputeThesisErrorsPerLoop: loop " + std::to_string(k) +
-                                  " (up to " + std::to_string(end_s) +
-                                  " s) holds no associated pose; expected at least one");
-    }
-    LoopErrors loop;
-    loop.end_stamp_s = end_s;
-    loop.up_to_loop_end = ThesisErrorsOver(reference, estimate, 0, loop_end);
-    loop.loop_only = ThesisErrorsOver(reference, estimate, loop_begin, loop_end);
-    loops.push_back(loop);
-    loop_begin = loop_end;
   }
-  return loops;
+  return ThesisErrorsPerLoop(pairs, loop_end_stamps_s);
 }
 
 ApeResult ComputeApe(const Trajectory& reference, const Trajectory& estimate,
                      const ApeOptions& options) {
-  CheckPairs(reference, estimate, "ComputeApe");
+  const TrajectoryPairs pairs(reference, estimate, "ComputeApe");
+  ApeResult result = ComputeApe(pairs, options);
+  result.errors_m.reserve(reference.size());
+  pairs.ForEach([&](const StampedPose& r, const StampedPose& e) {
+    result.errors_m.push_back(ApeError(result, options.project_to_xy, r, e));
+  });
+  return result;
+}
+
+ApeResult ComputeApe(const PosePairs& pairs, const ApeOptions& options) {
+  if (pairs.size() == 0) throw std::invalid_argument("ComputeApe: no poses; expected at least one pair");
   if (options.correct_scale && options.alignment == Alignment::kNone) {
     throw std::invalid_argument(
         "ComputeApe: correct_scale without alignment (evo's scale-only mode) is not offered; "
         "expected alignment kSe3 or kSe2 with correct_scale");
   }
-  const Eigen::Index n = static_cast<Eigen::Index>(reference.size());
-  Eigen::Matrix3Xd reference_m(3, n), estimate_m(3, n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    reference_m.col(i) = reference[i].T_world_robot.translation();
-    estimate_m.col(i) = estimate[i].T_world_robot.translation();
-  }
-
   ApeResult result;
-  if (options.alignment == Alignment::kSe3) {
-    const Eigen::MatrixXd sim3 = Umeyama(estimate_m, reference_m, options.correct_scale);
+  if (options.alignment != Alignment::kNone) {
+    const Eigen::Index m = options.alignment == Alignment::kSe3 ? 3 : 2;
+    const Eigen::MatrixXd similarity = Umeyama(pairs, m, options.correct_scale);
     // Columns of scale*R have length scale.
-    result.scale = sim3.block<3, 1>(0, 0).norm();
-    result.T_reference_estimate.linear() = sim3.block<3, 3>(0, 0) / result.scale;
-    result.T_reference_estimate.translation() = sim3.block<3, 1>(0, 3);
-  } else if (options.alignment == Alignment::kSe2) {
-    const Eigen::MatrixXd sim2 =
-        Umeyama(estimate_m.topRows<2>(), reference_m.topRows<2>(), options.correct_scale);
-    result.scale = sim2.block<2, 1>(0, 0).norm();
-    result.T_reference_estimate.linear().topLeftCorner<2, 2>() =
-        sim2.block<2, 2>(0, 0) / result.scale;
-    result.T_reference_estimate.translation().head<2>() = sim2.block<2, 1>(0, 2);
+    result.scale = similarity.col(0).head(m).norm();
+    result.T_reference_estimate.linear().topLeftCorner(m, m) = similarity.topLeftCorner(m, m) / result.scale;
+    result.T_reference_estimate.translation().head(m) = similarity.topRightCorner(m, 1);
   }
-
-  std::vector<double>& errors_m = result.errors_m;
-  errors_m.reserve(reference.size());
-  for (Eigen::Index i = 0; i < n; ++i) {
-    Eigen::Vector3d aligned =
-        result.T_reference_estimate.linear() * (result.scale * estimate_m.col(i)) +
-        result.T_reference_estimate.translation();
-    Eigen::Vector3d difference = aligned - reference_m.col(i);
-    if (options.project_to_xy) difference.z() = 0.0;
-    errors_m.push_back(difference.norm());
-  }
-  result.stats = ComputeErrorStatistics(errors_m);
+  result.stats = ComputeStreamedErrorStatistics([&](const std::function<void(double)>& visit) {
+    pairs.ForEach([&](const StampedPose& r, const StampedPose& e) {
+      visit(ApeError(result, options.project_to_xy, r, e));
+    });
+  });
   return result;
 }
 
 RpeResult ComputeRpe(const Trajectory& reference, const Trajectory& estimate,
                      const RpeOptions& options) {
-  CheckPairs(reference, estimate, "ComputeRpe");
+  const TrajectoryPairs pairs(reference, estimate, "ComputeRpe");
+  RpeResult result = ComputeRpe(pairs, options);
+  ForEachRpePair(pairs, options, [&](const auto& Q_i, const auto& Q_j, const auto& P_i, const auto& P_j) {
+    result.errors_m.push_back(RpeError(Q_i, Q_j, P_i, P_j));
+  });
+  return result;
+}
+
+RpeResult ComputeRpe(const PosePairs& pairs, const RpeOptions& options) {
   if (options.delta_frames < 1) {
     throw std::invalid_argument("ComputeRpe: delta_frames " + std::to_string(options.delta_frames) +
                                 "; expected >= 1");
   }
-  // evo filters.filter_pairs_by_index.
-  const size_t delta = static_cast<size_t>(options.delta_frames);
-  const size_t step = options.all_pairs ? 1 : delta;
-  RpeResult result;
-  for (size_t i = 0; i + delta < reference.size(); i += step) {
-    const size_t j = i + delta;
-    const Eigen::Isometry3d Q_rel =
-        reference[i].T_world_robot.inverse() * reference[j].T_world_robot;
-    const Eigen::Isometry3d P_rel = estimate[i].T_world_robot.inverse() * estimate[j].T_world_robot;
-    result.errors_m.push_back((Q_rel.inverse() * P_rel).translation().norm());
-  }
-  if (result.errors_m.empty()) {
+  if (pairs.size() <= static_cast<size_t>(options.delta_frames)) {
     throw std::invalid_argument(
-        "ComputeRpe: " + std::to_string(reference.size()) + " poses give no pair at delta_frames " +
+        "ComputeRpe: " + std::to_string(pairs.size()) + " poses give no pair at delta_frames " +
         std::to_string(options.delta_frames) + "; expected more than delta_frames poses");
   }
-  result.stats = ComputeErrorStatistics(result.errors_m);
+  RpeResult result;
+  result.stats = ComputeStreamedErrorStatistics([&](const std::function<void(double)>& visit) {
+    ForEachRpePair(pairs, options, [&](const auto& Q_i, const auto& Q_j, const auto& P_i, const auto& P_j) {
+      visit(RpeError(Q_i, Q_j, P_i, P_j));
+    });
+  });
   return result;
 }
 

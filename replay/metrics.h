@@ -14,14 +14,41 @@
 //
 // All error functions take a reference (ground truth) and an estimate of equal
 // length whose pose i belong together (the output of AssociateByStamp), and
-// throw std::invalid_argument on different lengths or no poses.
+// throw std::invalid_argument on different lengths or no poses. Each also
+// takes the pairs as PosePairs, read in passes: a replay keeps a long run's
+// poses on disk (replay_run.cc), so its memory does not grow with the run.
+// Both forms give the same numbers (one implementation).
 
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 #include "replay/trajectory.h"
 
 namespace wb {
+
+// Pairs (reference pose i, estimate pose i) that can be read from the start as
+// often as a metric needs: each pass calls ForEach once, visiting them in order.
+class PosePairs {
+ public:
+  using Visitor = std::function<void(const StampedPose& reference, const StampedPose& estimate)>;
+  virtual ~PosePairs() = default;
+  virtual size_t size() const = 0;
+  virtual void ForEach(const Visitor& visit) const = 0;
+};
+
+// Two trajectories of equal length held in memory, as PosePairs.
+class TrajectoryPairs : public PosePairs {
+ public:
+  // Throws std::invalid_argument on different lengths or no poses; `who` names the caller.
+  TrajectoryPairs(const Trajectory& reference, const Trajectory& estimate, const char* who);
+  size_t size() const override { return reference_.size(); }
+  void ForEach(const Visitor& visit) const override;
+
+ private:
+  const Trajectory& reference_;
+  const Trajectory& estimate_;
+};
 
 // ---------------------------------------------------------------------------
 // Association (evaluation.md section 5)
@@ -71,6 +98,17 @@ struct ErrorStatistics {
 
 // Throws std::invalid_argument on an empty list.
 ErrorStatistics ComputeErrorStatistics(const std::vector<double>& errors_m);
+
+// Errors that can be produced from the start as often as needed: each call
+// hands every error, in the same order, to the callback.
+using ErrorStream = std::function<void(const std::function<void(double)>&)>;
+
+// The same statistics in passes over the errors, holding at most
+// kMaxErrorsHeld of them: the median is found by narrowing a histogram until
+// the values around the middle rank fit, then selecting among them, so it is
+// exact. Throws std::invalid_argument when there is no error.
+ErrorStatistics ComputeStreamedErrorStatistics(const ErrorStream& errors_m);
+constexpr size_t kMaxErrorsHeld = size_t{1} << 16;
 
 // ---------------------------------------------------------------------------
 // Thesis error protocol (thesis section 3.3)
@@ -122,6 +160,8 @@ struct LoopErrors {
 std::vector<LoopErrors> ComputeThesisErrorsPerLoop(const Trajectory& reference,
                                                    const Trajectory& estimate,
                                                    const std::vector<double>& loop_end_stamps_s);
+// The same over pairs in time order, in two passes.
+std::vector<LoopErrors> ComputeThesisErrorsPerLoop(const PosePairs& pairs, const std::vector<double>& loop_end_stamps_s);
 
 // ---------------------------------------------------------------------------
 // evo APE, translation part (evaluation.md sections 2 and 4)
@@ -163,6 +203,8 @@ struct ApeResult {
 // GeometryException).
 ApeResult ComputeApe(const Trajectory& reference, const Trajectory& estimate,
                      const ApeOptions& options = {});
+// The same over streamed pairs, without ApeResult::errors_m (left empty).
+ApeResult ComputeApe(const PosePairs& pairs, const ApeOptions& options = {});
 
 // ---------------------------------------------------------------------------
 // evo RPE, translation part (evaluation.md section 2)
@@ -186,5 +228,8 @@ struct RpeResult {
 // FilterException).
 RpeResult ComputeRpe(const Trajectory& reference, const Trajectory& estimate,
                      const RpeOptions& options = {});
+// The same over streamed pairs, without RpeResult::errors_m (left empty);
+// holds delta_frames + 1 pairs.
+RpeResult ComputeRpe(const PosePairs& pairs, const RpeOptions& options = {});
 
 }  // namespace wb

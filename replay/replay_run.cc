@@ -6,6 +6,7 @@
 #include <cstring>
 #include <map>
 #include <memory>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -15,6 +16,7 @@
 #include "robot_model/tracks.h"
 #include "robot_model/whisker_configurations.h"
 #include "slam/estimator.h"
+#include "slam/record_spool.h"
 #include "whiskerbench/version.h"
 
 namespace wb {
@@ -32,6 +34,43 @@ nlohmann::json StatsJson(const ErrorStatistics& s) {
           {"min_m", s.min_m},   {"max_m", s.max_m},   {"count", s.count}};
 }
 
+// One frame's poses, kept on disk while the replay runs (record_spool.h): a
+// 1 km run has about a million frames.
+struct FramePoses {
+  int64_t stamp_ns = 0;
+  PoseRecord ground_truth, odometry, estimate;
+};
+using FrameSpool = RecordSpool<FramePoses>;
+
+enum class Path { kGroundTruth, kOdometry, kEstimate };
+
+StampedPose PoseOf(const FramePoses& f, Path path) {
+  const PoseRecord& r = path == Path::kGroundTruth ? f.ground_truth : path == Path::kOdometry ? f.odometry : f.estimate;
+  return Stamped(f.stamp_ns, FromPoseRecord(r));
+}
+
+// Ground truth against odometry or the estimate, read from the spool in every pass.
+class SpooledPairs : public PosePairs {
+ public:
+  SpooledPairs(const FrameSpool& frames, Path path) : frames_(frames), path_(path) {}
+  size_t size() const override { return frames_.size(); }
+  void ForEach(const Visitor& visit) const override {
+    FrameSpool::Reader reader = frames_.Read();
+    for (FramePoses f; reader.Next(&f);) visit(PoseOf(f, Path::kGroundTruth), PoseOf(f, path_));
+  }
+
+ private:
+  const FrameSpool& frames_;
+  Path path_;
+};
+
+PoseStream SpooledPath(const FrameSpool& frames, Path path) {
+  return [&frames, path](const std::function<void(const StampedPose&)>& visit) {
+    FrameSpool::Reader reader = frames.Read();
+    for (FramePoses f; reader.Next(&f);) visit(PoseOf(f, path));
+  };
+}
+
 // An accepted loop closure is false when its relative pose disagrees with the
 // ground truth's by more than this (SLAM issue: 0.2 m or 5 deg).
 constexpr double kFalseLoopTranslation_m = 0.2;
@@ -44,10 +83,14 @@ struct LoopClosureCounts {
   nlohmann::json each = nlohmann::json::array();  // per accepted closure: stamps and error against the truth
 };
 
-LoopClosureCounts ScoreLoopClosures(const std::vector<LoopClosure>& accepted, int rejected,
-                                    const std::vector<int64_t>& stamps_ns, const Trajectory& ground_truth) {
-  std::map<int64_t, const Eigen::Isometry3d*> truth_at;
-  for (size_t i = 0; i < stamps_ns.size(); ++i) truth_at[stamps_ns[i]] = &ground_truth[i].T_world_robot;
+LoopClosureCounts ScoreLoopClosures(const std::vector<LoopClosure>& accepted, int rejected, const FrameSpool& frames) {
+  std::set<int64_t> closure_stamps_ns;
+  for (const LoopClosure& c : accepted) closure_stamps_ns.insert({c.from_stamp_ns, c.to_stamp_ns});
+  std::map<int64_t, Eigen::Isometry3d> truth_at;  // ground truth at the closures' stamps only
+  FrameSpool::Reader reader = frames.Read();
+  for (FramePoses f; reader.Next(&f);) {
+    if (closure_stamps_ns.count(f.stamp_ns) != 0) truth_at[f.stamp_ns] = FromPoseRecord(f.ground_truth);
+  }
   LoopClosureCounts counts;
   counts.accepted = static_cast<int>(accepted.size());
   counts.rejected = rejected;
@@ -58,7 +101,7 @@ LoopClosureCounts ScoreLoopClosures(const std::vector<LoopClosure>& accepted, in
       throw std::logic_error("loop closure between stamps " + std::to_string(c.from_stamp_ns) + " and " +
                              std::to_string(c.to_stamp_ns) + " ns names a frame the estimator never saw");
     }
-    const Eigen::Isometry3d error = (from->second->inverse() * *to->second).inverse() * c.T_from_to;
+    const Eigen::Isometry3d error = (from->second.inverse() * to->second).inverse() * c.T_from_to;
     const double rotation_deg = Eigen::AngleAxisd(error.rotation()).angle() * 180.0 / M_PI;
     const bool wrong = error.translation().norm() > kFalseLoopTranslation_m || rotation_deg > kFalseLoopRotation_deg;
     counts.false_accepted += wrong;
@@ -237,9 +280,9 @@ ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& opt
   track_options.seed = header.seed;
   const Track track = MakeTrack(track_options);
 
-  Trajectory ground_truth, odometry, estimate;
-  std::vector<int64_t> stamps_ns;
-  std::vector<double> tip_errors_m;
+  FrameSpool frame_poses("frame poses");
+  RecordSpool<double> tip_errors_m("tip errors");
+  int64_t last_stamp_ns = 0;
   std::vector<SimFrame> rest_frames;
   std::vector<bool> rest_frame_dropped;
   ReplayResult result;
@@ -266,17 +309,16 @@ ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& opt
       const Eigen::Vector3d tip = TipRobot(header.mounts[static_cast<size_t>(w)], d.mast_dir_whisker);
       input.contacts.push_back({w, tip});
       if (frame.in_contact[static_cast<size_t>(w)]) {
-        tip_errors_m.push_back((tip - frame.tip_robot_m[static_cast<size_t>(w)]).norm());
+        tip_errors_m.Append((tip - frame.tip_robot_m[static_cast<size_t>(w)]).norm());
       }
     }
-    stamps_ns.push_back(frame.stamp_ns);
-    ground_truth.push_back(Stamped(frame.stamp_ns, frame.T_world_robot));
-    odometry.push_back(Stamped(frame.stamp_ns, frame.T_odom_robot));
     const auto process_start = std::chrono::steady_clock::now();
     const Eigen::Isometry3d T_world_robot = estimator->Process(input);
     result.estimator_seconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - process_start).count();
-    estimate.push_back(Stamped(frame.stamp_ns, T_world_robot));
+    frame_poses.Append({frame.stamp_ns, ToPoseRecord(frame.T_world_robot), ToPoseRecord(frame.T_odom_robot),
+                        ToPoseRecord(T_world_robot)});
+    last_stamp_ns = frame.stamp_ns;
     if (on_progress && frame.stamp_ns % 1000000000 == 0) on_progress(frame.stamp_ns * 1e-9 / track.duration_s());
   };
   const uint64_t frames = reader.ForEachFrame([&](const SimFrame& recorded) {
@@ -310,35 +352,51 @@ ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& opt
   }
 
   // A pose graph revises the past: score the final trajectory it ends with.
-  {  // the optimised poses go into the estimate and are freed before the metrics
+  {
+    FrameSpool optimised("optimised frame poses");
+    FrameSpool::Reader recorded = frame_poses.Read();
+    // The estimator's time includes the spool writes its poses go to here.
     const auto finish_start = std::chrono::steady_clock::now();
-    const std::vector<Eigen::Isometry3d> optimised = estimator->OptimisedTrajectory();
-    result.estimator_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - finish_start).count();
-    if (!optimised.empty()) {
-      if (optimised.size() != estimate.size()) {
-        throw std::logic_error("estimator '" + estimator->name() + "' returned " + std::to_string(optimised.size()) +
-                               " optimised poses for " + std::to_string(estimate.size()) + " frames");
+    const bool revised = estimator->VisitOptimisedTrajectory([&](const Eigen::Isometry3d& T_world_robot) {
+      FramePoses f;
+      if (!recorded.Next(&f)) {
+        throw std::logic_error("estimator '" + estimator->name() + "' returned more optimised poses than the " +
+                               std::to_string(frame_poses.size()) + " frames");
       }
-      for (size_t i = 0; i < estimate.size(); ++i) estimate[i].T_world_robot = optimised[i];
+      f.estimate = ToPoseRecord(T_world_robot);
+      optimised.Append(f);
+    });
+    result.estimator_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - finish_start).count();
+    if (revised) {
+      if (optimised.size() != frame_poses.size()) {
+        throw std::logic_error("estimator '" + estimator->name() + "' returned " + std::to_string(optimised.size()) +
+                               " optimised poses for " + std::to_string(frame_poses.size()) + " frames");
+      }
+      frame_poses = std::move(optimised);
     }
   }
   if (result.estimator_seconds > 0) result.estimator_frames_per_s = static_cast<double>(frames) / result.estimator_seconds;
   const LoopClosureCounts closures =
-      ScoreLoopClosures(estimator->AcceptedLoopClosures(), estimator->RejectedLoopClosures(), stamps_ns, ground_truth);
+      ScoreLoopClosures(estimator->AcceptedLoopClosures(), estimator->RejectedLoopClosures(), frame_poses);
 
   // Loop ends: the start of the next loop; the last loop ends with the data
   // (which may stop early, simulate --duration).
-  const double last_stamp_s = ground_truth.back().stamp_s;
+  const double last_stamp_s = Stamped(last_stamp_ns, Eigen::Isometry3d::Identity()).stamp_s;
   std::vector<double> loop_ends_s;
   for (size_t k = 1; k < track.loop_start_s().size(); ++k) {
     if (track.loop_start_s()[k] < last_stamp_s) loop_ends_s.push_back(track.loop_start_s()[k]);
   }
   loop_ends_s.push_back(last_stamp_s);
 
-  result.odometry_per_loop = ComputeThesisErrorsPerLoop(ground_truth, odometry, loop_ends_s);
-  result.estimate_per_loop = ComputeThesisErrorsPerLoop(ground_truth, estimate, loop_ends_s);
-  result.tip_error = ComputeErrorStatistics(tip_errors_m.empty() ? std::vector<double>{0.0} : tip_errors_m);
-  if (tip_errors_m.empty()) result.tip_error.count = 0;
+  const SpooledPairs odometry(frame_poses, Path::kOdometry), estimate(frame_poses, Path::kEstimate);
+  result.odometry_per_loop = ComputeThesisErrorsPerLoop(odometry, loop_ends_s);
+  result.estimate_per_loop = ComputeThesisErrorsPerLoop(estimate, loop_ends_s);
+  if (tip_errors_m.size() > 0) {
+    result.tip_error = ComputeStreamedErrorStatistics([&tip_errors_m](const std::function<void(double)>& visit) {
+      RecordSpool<double>::Reader reader = tip_errors_m.Read();
+      for (double e; reader.Next(&e);) visit(e);
+    });
+  }
   const std::vector<Eigen::Vector3d> map = estimator->Map();
   result.map_points = map.size();
 
@@ -375,11 +433,11 @@ ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& opt
   j["odom_rmse_m"] = result.odometry_per_loop.back().up_to_loop_end.rmse_m;
   j["est_rmse_m"] = result.estimate_per_loop.back().up_to_loop_end.rmse_m;
   j["difference_pct"] = j["per_loop"].back()["difference_pct"];
-  j["ape"] = {{"odometry", StatsJson(ComputeApe(ground_truth, odometry).stats)},
-              {"estimate", StatsJson(ComputeApe(ground_truth, estimate).stats)},
-              {"estimate_se2_aligned", StatsJson(ComputeApe(ground_truth, estimate, se2).stats)}};
-  j["rpe"] = {{"odometry", StatsJson(ComputeRpe(ground_truth, odometry).stats)},
-              {"estimate", StatsJson(ComputeRpe(ground_truth, estimate).stats)}};
+  j["ape"] = {{"odometry", StatsJson(ComputeApe(odometry).stats)},
+              {"estimate", StatsJson(ComputeApe(estimate).stats)},
+              {"estimate_se2_aligned", StatsJson(ComputeApe(estimate, se2).stats)}};
+  j["rpe"] = {{"odometry", StatsJson(ComputeRpe(odometry).stats)},
+              {"estimate", StatsJson(ComputeRpe(estimate).stats)}};
   j["loop_closures"] = {{"accepted", closures.accepted},
                         {"rejected", closures.rejected},
                         {"false", closures.false_accepted},
@@ -416,9 +474,11 @@ ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& opt
   j["tip_error"] = StatsJson(result.tip_error);
   j["map_points"] = result.map_points;
 
-  WriteTum(output_dir + "/groundtruth.tum", ground_truth, "ground truth, world frame");
-  WriteTum(output_dir + "/odom.tum", odometry, "odometry, odom frame (= world at the start)");
-  WriteTum(output_dir + "/estimate.tum", estimate, "estimate of '" + estimator->name() + "', world frame");
+  WriteTum(output_dir + "/groundtruth.tum", SpooledPath(frame_poses, Path::kGroundTruth), "ground truth, world frame");
+  WriteTum(output_dir + "/odom.tum", SpooledPath(frame_poses, Path::kOdometry),
+           "odometry, odom frame (= world at the start)");
+  WriteTum(output_dir + "/estimate.tum", SpooledPath(frame_poses, Path::kEstimate),
+           "estimate of '" + estimator->name() + "', world frame");
   WriteFileAtomically(output_dir + "/map.pcd", EncodePcd(map));
   WriteFileAtomically(output_dir + "/summary.md",
                       SummaryMarkdown(j, result.odometry_per_loop, result.estimate_per_loop));

@@ -71,6 +71,15 @@ std::string Shorten(std::string_view text) {
 }  // namespace
 
 void WriteTum(const std::string& path, const Trajectory& trajectory, const std::string& comment) {
+  WriteTum(
+      path,
+      [&trajectory](const std::function<void(const StampedPose&)>& visit) {
+        for (const StampedPose& pose : trajectory) visit(pose);
+      },
+      comment);
+}
+
+void WriteTum(const std::string& path, const PoseStream& poses, const std::string& comment) {
   // Line by line into the temporary file (a 1 km run's trajectory is 60 MB of
   // text); a pose that cannot be written removes it again.
   WriteFileAtomically(path, [&](std::ostream& out) {
@@ -83,8 +92,8 @@ void WriteTum(const std::string& path, const Trajectory& trajectory, const std::
     // so two stamps closer than 1 ns cannot produce an unreadable file.
     double previous_written_stamp_s = -INFINITY;
     std::string line;
-    for (size_t i = 0; i < trajectory.size(); ++i) {
-      const StampedPose& pose = trajectory[i];
+    size_t i = 0;
+    poses([&](const StampedPose& pose) {
       const Eigen::Vector3d& p = pose.T_world_robot.translation();
       const Eigen::Matrix3d R = pose.T_world_robot.linear();
       if (!std::isfinite(pose.stamp_s) || !p.allFinite() || !R.allFinite()) {
@@ -120,7 +129,8 @@ void WriteTum(const std::string& path, const Trajectory& trajectory, const std::
       }
       line += '\n';
       out.write(line.data(), static_cast<std::streamsize>(line.size()));
-    }
+      ++i;
+    });
   });
 }
 

@@ -11,6 +11,7 @@
 // what evo's read_tum_trajectory_file accepts.
 
 #include <Eigen/Geometry>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,12 @@ using Trajectory = std::vector<StampedPose>;
 // std::runtime_error if the file cannot be written.
 void WriteTum(const std::string& path, const Trajectory& trajectory,
               const std::string& comment = "");
+
+// Poses produced in order, for a trajectory too long to hold (a replay's, read
+// back from disk): each call hands every pose to the callback.
+using PoseStream = std::function<void(const std::function<void(const StampedPose&)>&)>;
+// The same, written as the poses come.
+void WriteTum(const std::string& path, const PoseStream& poses, const std::string& comment = "");
 
 // Reads a TUM file with evo's rules, made strict. Rejects, with
 // std::runtime_error "<path>:<line>: <what>; expected <what>":

@@ -108,7 +108,7 @@ class CoreEstimator : public Estimator {
 
   Eigen::Isometry3d Process(const EstimatorFrame& frame) override {
     const Se2 T_odom_robot = ProjectToSe2(frame.T_odom_robot);
-    const Se2 step = T_odom_frame_.empty() ? Se2{} : last_odom_.inverse() * T_odom_robot;
+    const Se2 step = T_odom_frame_.size() == 0 ? Se2{} : last_odom_.inverse() * T_odom_robot;
     travel_m_ += step.translation().norm();
     last_odom_ = T_odom_robot;
     if (options_.scale_estimation) {
@@ -121,7 +121,7 @@ class CoreEstimator : public Estimator {
       scale_estimator_.AddFrame(step.x_m, T_odom_robot.yaw_rad, touching_, tip_forward_m_);
     }
     const int frame_index = static_cast<int>(T_odom_frame_.size());
-    T_odom_frame_.push_back(frame.T_odom_robot);
+    T_odom_frame_.Append(ToPoseRecord(frame.T_odom_robot));
     if (PlaceRecognitionOn()) place_templates_.AddFrame(frame.readings);
 
     if (nodes_.empty()) {
@@ -161,7 +161,7 @@ class CoreEstimator : public Estimator {
     return map.Points();
   }
 
-  std::vector<Eigen::Isometry3d> OptimisedTrajectory() const override {
+  bool VisitOptimisedTrajectory(const std::function<void(const Eigen::Isometry3d&)>& visit) const override {
     const internal::PoseGraph2d graph = FinalGraph();
     std::vector<int> first_frame;
     std::vector<Se2> correction;
@@ -169,7 +169,8 @@ class CoreEstimator : public Estimator {
       first_frame.push_back(nodes_[k].first_frame);
       correction.push_back(graph.pose(static_cast<int>(k)) * nodes_[k].T_odom_node.inverse());
     }
-    return internal::CorrectFrames(T_odom_frame_, first_frame, correction);
+    internal::CorrectFrames(T_odom_frame_, first_frame, correction, visit);
+    return true;
   }
 
   std::vector<LoopClosure> AcceptedLoopClosures() const override { return accepted_; }
@@ -526,7 +527,7 @@ class CoreEstimator : public Estimator {
 
   CoreOptions options_;
   double voxel_size_m_;
-  std::vector<Eigen::Isometry3d> T_odom_frame_;
+  RecordSpool<PoseRecord> T_odom_frame_{"core frame odometry"};  // every frame's, for VisitOptimisedTrajectory
   std::vector<Node> nodes_;
   internal::VoxelMap open_node_tips_;
   internal::PoseGraph2d graph_;

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <memory>
 #include <string>
@@ -54,10 +55,12 @@ class Estimator {
   virtual Eigen::Isometry3d Process(const EstimatorFrame& frame) = 0;
   // The map so far: contact points in the world frame.
   virtual std::vector<Eigen::Vector3d> Map() const = 0;
-  // The optimised pose of every frame processed so far, in processing order
-  // (a pose graph corrects past poses; the default is what Process returned,
-  // which is right for an estimator that never revises the past).
-  virtual std::vector<Eigen::Isometry3d> OptimisedTrajectory() const { return {}; }
+  // Visits the optimised pose T_world_robot of every frame processed so far,
+  // in processing order (a pose graph corrects past poses). Returns false,
+  // visiting nothing, for an estimator that never revises the past: its poses
+  // are what Process returned. A visitor, not a list: a 1 km run has a million
+  // frames, which the estimators keep on disk (record_spool.h).
+  virtual bool VisitOptimisedTrajectory(const std::function<void(const Eigen::Isometry3d&)>&) const { return false; }
   // Loop closures accepted into the estimate, and how many candidates were
   // rejected; the replay scores the accepted ones against ground truth.
   virtual std::vector<LoopClosure> AcceptedLoopClosures() const { return {}; }

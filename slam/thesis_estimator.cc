@@ -82,7 +82,7 @@ class ThesisEstimator : public Estimator {
       T_world_robot_ = front_gicp_.Align(scan_robot_m, guess).T_target_source;
     }
     T_odom_previous_ = frame.T_odom_robot;
-    T_front_frame_.push_back(T_world_robot_);
+    T_front_frame_.Append(ToPoseRecord(T_world_robot_));
     for (const Eigen::Vector3d& p : scan_robot_m) pending_world_m_.push_back(T_world_robot_ * p);
 
     const bool keyframe =
@@ -103,7 +103,7 @@ class ThesisEstimator : public Estimator {
     return map.Points();
   }
 
-  std::vector<Eigen::Isometry3d> OptimisedTrajectory() const override {
+  bool VisitOptimisedTrajectory(const std::function<void(const Eigen::Isometry3d&)>& visit) const override {
     const std::vector<Se2> poses = FinalPoses();
     std::vector<int> first_frame;
     std::vector<Se2> correction;
@@ -111,7 +111,8 @@ class ThesisEstimator : public Estimator {
       first_frame.push_back(submaps_[k].first_frame);
       correction.push_back(Correction(poses, k));
     }
-    return internal::CorrectFrames(T_front_frame_, first_frame, correction);
+    internal::CorrectFrames(T_front_frame_, first_frame, correction, visit);
+    return true;
   }
 
   std::vector<LoopClosure> AcceptedLoopClosures() const override {
@@ -238,7 +239,7 @@ class ThesisEstimator : public Estimator {
   internal::GicpMatcher front_gicp_;
   Eigen::Isometry3d T_world_robot_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d T_odom_previous_ = Eigen::Isometry3d::Identity();
-  std::vector<Eigen::Isometry3d> T_front_frame_;
+  RecordSpool<PoseRecord> T_front_frame_{"thesis frame poses"};  // every frame's front-end pose, for VisitOptimisedTrajectory
   std::vector<Submap> submaps_;
   Cloud pending_world_m_;
   std::vector<LoopEdge> loop_edges_;

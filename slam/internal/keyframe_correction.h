@@ -1,8 +1,10 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <functional>
 #include <vector>
 
+#include "slam/record_spool.h"
 #include "slam/se2.h"
 
 namespace wb {
@@ -13,13 +15,14 @@ namespace internal {
 // interpolated between C_k and C_k+1 by frame index, applied to its own
 // odometry pose; frames after the last keyframe keep its correction.
 // 'first_frame[k]' is the frame keyframe k was made at (ascending, first 0).
-inline std::vector<Eigen::Isometry3d> CorrectFrames(const std::vector<Eigen::Isometry3d>& T_odom_frame,
-                                                    const std::vector<int>& first_frame,
-                                                    const std::vector<Se2>& correction) {
-  std::vector<Eigen::Isometry3d> out;
-  out.reserve(T_odom_frame.size());
+// The frames' poses are read from the spool and visited in order.
+inline void CorrectFrames(const RecordSpool<PoseRecord>& T_odom_frame, const std::vector<int>& first_frame,
+                          const std::vector<Se2>& correction,
+                          const std::function<void(const Eigen::Isometry3d&)>& visit) {
+  RecordSpool<PoseRecord>::Reader frames = T_odom_frame.Read();
+  PoseRecord record;
   size_t k = 0;
-  for (size_t i = 0; i < T_odom_frame.size(); ++i) {
+  for (size_t i = 0; frames.Next(&record); ++i) {
     while (k + 1 < first_frame.size() && static_cast<size_t>(first_frame[k + 1]) <= i) ++k;
     Se2 C = correction[k];
     if (k + 1 < first_frame.size()) {
@@ -27,9 +30,8 @@ inline std::vector<Eigen::Isometry3d> CorrectFrames(const std::vector<Eigen::Iso
                        static_cast<double>(first_frame[k + 1] - first_frame[k]);
       C = Interpolate(correction[k], correction[k + 1], s);
     }
-    out.push_back(LiftToIsometry3d(C) * T_odom_frame[i]);
+    visit(LiftToIsometry3d(C) * FromPoseRecord(record));
   }
-  return out;
 }
 
 }  // namespace internal

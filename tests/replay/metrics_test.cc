@@ -6,7 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
+#include <random>
 #include <stdexcept>
 
 namespace wb {
@@ -135,6 +138,40 @@ TEST(ComputeErrorStatistics, MatchesNumpyDefinitionsForAnEvenCount) {
 TEST(ComputeErrorStatistics, TakesTheMiddleValueForAnOddCountAndRejectsNone) {
   EXPECT_DOUBLE_EQ(ComputeErrorStatistics({3.0, 10.0, 1.0}).median_m, 3.0);
   EXPECT_THROW(ComputeErrorStatistics({}), std::invalid_argument);
+}
+
+TEST(ComputeStreamedErrorStatistics, FindsTheExactMedianOfMoreErrorsThanItHolds) {
+  // Errors in passes (a million-frame replay's): the median narrows a
+  // histogram, so it must stay exact when many errors share a bin or a value
+  // and when the middle ranks fall in different bins.
+  std::mt19937_64 random(7);
+  std::vector<double> errors;
+  for (size_t i = 0; i < 3 * kMaxErrorsHeld; ++i) {
+    const uint64_t draw = random();
+    // A third the same value, a third a few near-equal ones, a third spread.
+    errors.push_back(i % 3 == 0 ? 0.25 : i % 3 == 1 ? 0.25 + 1e-15 * double(draw % 5) : double(draw % 1000003) * 1e-6);
+  }
+  for (size_t count : {errors.size(), errors.size() - 1}) {
+    std::vector<double> sorted(errors.begin(), errors.begin() + static_cast<std::ptrdiff_t>(count));
+    std::sort(sorted.begin(), sorted.end());
+    const double median = count % 2 ? sorted[count / 2] : (sorted[count / 2 - 1] + sorted[count / 2]) / 2.0;
+    const ErrorStatistics s = ComputeStreamedErrorStatistics([&](const std::function<void(double)>& visit) {
+      for (size_t i = 0; i < count; ++i) visit(errors[i]);
+    });
+    EXPECT_EQ(s.count, count);
+    EXPECT_EQ(s.median_m, median) << count << " errors";
+    EXPECT_EQ(s.min_m, sorted.front());
+    EXPECT_EQ(s.max_m, sorted.back());
+  }
+  // The two middle ranks in different bins, with the rest far out.
+  std::vector<double> split(2 * kMaxErrorsHeld, 1000.0);
+  std::fill(split.begin(), split.begin() + static_cast<std::ptrdiff_t>(kMaxErrorsHeld) - 1, 0.0);
+  split[kMaxErrorsHeld - 1] = 1.0;
+  split[kMaxErrorsHeld] = 3.0;
+  const ErrorStatistics s = ComputeStreamedErrorStatistics([&](const std::function<void(double)>& visit) {
+    for (double e : split) visit(e);
+  });
+  EXPECT_EQ(s.median_m, 2.0);
 }
 
 // --- thesis errors -------------------------------------------------------------

@@ -91,6 +91,12 @@ int FalseClosures(const Estimator& estimator, const SyntheticRun& run) {
   return wrong;
 }
 
+std::vector<Eigen::Isometry3d> OptimisedTrajectory(const Estimator& estimator) {
+  std::vector<Eigen::Isometry3d> T_world_robot;
+  EXPECT_TRUE(estimator.VisitOptimisedTrajectory([&](const Eigen::Isometry3d& T) { T_world_robot.push_back(T); }));
+  return T_world_robot;
+}
+
 std::unique_ptr<Estimator> Replayed(const SyntheticRun& run, const nlohmann::json& overrides) {
   std::unique_ptr<Estimator> estimator = MakeCoreEstimator(0.01, overrides);
   for (const EstimatorFrame& frame : run.frames) estimator->Process(frame);
@@ -179,7 +185,7 @@ TEST(CoreEstimator, TheGyroBiasTheLoopsMeasureKeepsTheHeadingOnAStretchWithNothi
   const auto without = Replayed(run, gyro_without_drift);
   // The heading the bare stretch adds to the estimate's error.
   const auto stretch_heading_error_rad = [&run](const Estimator& estimator) {
-    const std::vector<Eigen::Isometry3d> T_world_robot = estimator.OptimisedTrajectory();
+    const std::vector<Eigen::Isometry3d> T_world_robot = OptimisedTrajectory(estimator);
     const auto yaw_error_rad = [&](size_t i) {
       const Eigen::AngleAxisd error((run.T_world_robot[i].inverse() * T_world_robot[i]).rotation());
       return error.angle() * error.axis().z();
@@ -262,8 +268,8 @@ TEST(CoreEstimator, ReturnsAnOptimisedPoseForEveryFrameAndTheSameOnesEveryRun) {
   const SyntheticRun run = RepeatedPatternRun();
   const auto a = Replayed(run, nlohmann::json::object());
   const auto b = Replayed(run, nlohmann::json::object());
-  const std::vector<Eigen::Isometry3d> ta = a->OptimisedTrajectory();
-  const std::vector<Eigen::Isometry3d> tb = b->OptimisedTrajectory();
+  const std::vector<Eigen::Isometry3d> ta = OptimisedTrajectory(*a);
+  const std::vector<Eigen::Isometry3d> tb = OptimisedTrajectory(*b);
   ASSERT_EQ(ta.size(), run.frames.size());
   ASSERT_EQ(tb.size(), run.frames.size());
   for (size_t i = 0; i < ta.size(); ++i) ASSERT_TRUE(ta[i].matrix() == tb[i].matrix()) << "frame " << i;

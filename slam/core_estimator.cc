@@ -82,7 +82,10 @@ struct Node {
   double yaw_adjust_rad = 0.0;  // heading drift added to the motion from the previous node
   int64_t stamp_ns = 0;
   int first_frame = 0;
-  Cloud tips_node_m;  // contacts while the node was the latest, in its frame
+  // Contacts while the node was the latest, in its frame: records
+  // [tips_first, tips_first + tips_count) of the core's tip spool.
+  size_t tips_first = 0;
+  size_t tips_count = 0;
   // With place recognition on: the super template of the window ending at the
   // node's first frame, and whether the whiskers touched anything in that frame.
   SuperTemplate place_template;
@@ -151,10 +154,9 @@ class CoreEstimator : public Estimator {
   std::vector<Eigen::Vector3d> Map() const override {
     const internal::PoseGraph2d graph = FinalGraph();
     internal::VoxelMap map(voxel_size_m_);
-    const Cloud open_tips = open_node_tips_.Points();
     for (size_t k = 0; k < nodes_.size(); ++k) {
       const Se2& T_world_node = graph.pose(static_cast<int>(k));
-      for (const Eigen::Vector3d& p : k + 1 == nodes_.size() ? open_tips : nodes_[k].tips_node_m) {
+      for (const Eigen::Vector3d& p : k + 1 == nodes_.size() ? open_node_tips_.Points() : NodeTips(k)) {
         map.Insert(T_world_node * p);
       }
     }
@@ -288,7 +290,22 @@ class CoreEstimator : public Estimator {
     open_node_tips_ = internal::VoxelMap(options_.node_voxel_m);
   }
 
-  void CloseNode() { nodes_.back().tips_node_m = open_node_tips_.Points(); }
+  // The node's tips go to the spool: a node's tips are read again only when a
+  // scan or a loop target covers it, and for the map.
+  void CloseNode() {
+    Node& node = nodes_.back();
+    node.tips_first = tips_.size();
+    for (const Eigen::Vector3d& p : open_node_tips_.Points()) tips_.Append({{p.x(), p.y(), p.z()}});
+    node.tips_count = tips_.size() - node.tips_first;
+  }
+
+  Cloud NodeTips(size_t k) const {
+    tips_.ReadRange(nodes_[k].tips_first, nodes_[k].tips_count, &tip_records_);
+    Cloud tips_node_m;
+    tips_node_m.reserve(tip_records_.size());
+    for (const TipRecord& r : tip_records_) tips_node_m.emplace_back(r.xyz[0], r.xyz[1], r.xyz[2]);
+    return tips_node_m;
+  }
 
   // Diagonal covariance in the earlier node's frame: along and across the
   // robot's heading, and yaw (gyro scale error on the turn, the bias, which
@@ -319,7 +336,7 @@ class CoreEstimator : public Estimator {
     const int first = scan_first_node_;
     scan_first_node_ = -1;
     int anchor = last_closed;
-    while (anchor > first && nodes_[static_cast<size_t>(anchor)].tips_node_m.empty()) --anchor;
+    while (anchor > first && nodes_[static_cast<size_t>(anchor)].tips_count == 0) --anchor;
     // Node poses along the episode from the scaled odometry, then in the anchor's frame.
     std::vector<Se2> T_first_node(1);
     for (int n = first + 1; n <= last_closed; ++n) {
@@ -329,7 +346,7 @@ class CoreEstimator : public Estimator {
     Cloud scan_anchor_m;
     for (int n = first; n <= last_closed; ++n) {
       const Se2 T_anchor_node = T_anchor_first * T_first_node[static_cast<size_t>(n - first)];
-      for (const Eigen::Vector3d& p : nodes_[static_cast<size_t>(n)].tips_node_m) scan_anchor_m.push_back(T_anchor_node * p);
+      for (const Eigen::Vector3d& p : NodeTips(static_cast<size_t>(n))) scan_anchor_m.push_back(T_anchor_node * p);
     }
     if (static_cast<int>(scan_anchor_m.size()) < options_.scan_min_points) return;
     if (TryLoopClosures(anchor, first, last_closed, scan_anchor_m)) {
@@ -392,10 +409,9 @@ class CoreEstimator : public Estimator {
     const Se2 T_candidate_world = graph_.pose(candidate).inverse();
     Cloud target_m;
     for (int n = 0; n < scan_first; ++n) {
-      const Node& node = nodes_[static_cast<size_t>(n)];
       if (!InTargetWindow(candidate, n)) continue;
       const Se2 T_candidate_node = T_candidate_world * graph_.pose(n);
-      for (const Eigen::Vector3d& p : node.tips_node_m) target_m.push_back(T_candidate_node * p);
+      for (const Eigen::Vector3d& p : NodeTips(static_cast<size_t>(n))) target_m.push_back(T_candidate_node * p);
     }
     return target_m;
   }
@@ -529,6 +545,11 @@ class CoreEstimator : public Estimator {
   double voxel_size_m_;
   RecordSpool<PoseRecord> T_odom_frame_{"core frame odometry"};  // every frame's, for VisitOptimisedTrajectory
   std::vector<Node> nodes_;
+  struct TipRecord {
+    double xyz[3];
+  };
+  RecordSpool<TipRecord> tips_{"core keyframe tips"};  // every closed node's, in node order
+  mutable std::vector<TipRecord> tip_records_;        // NodeTips' buffer
   internal::VoxelMap open_node_tips_;
   internal::PoseGraph2d graph_;
   Se2 last_odom_;

@@ -74,8 +74,22 @@ class RecordSpool {
     size_t read_ = 0;  // records handed out so far
   };
 
-  // One reader at a time: the readers and Append share the file position.
+  // One reader at a time: the readers, ReadRange and Append share the file position.
   Reader Read() const { return Reader(this); }
+
+  // Records [first, first + count) into `out` (replacing its contents).
+  void ReadRange(size_t first, size_t count, std::vector<Record>* out) const {
+    if (first + count > size_) {
+      Fail("records " + std::to_string(first) + " + " + std::to_string(count) + " asked of " + std::to_string(size_));
+    }
+    Flush();
+    out->resize(count);
+    if (count == 0) return;
+    if (std::fseek(file_.get(), static_cast<long>(first * sizeof(Record)), SEEK_SET) != 0 ||
+        std::fread(out->data(), sizeof(Record), count, file_.get()) != count) {
+      Fail("cannot read records " + std::to_string(first) + " + " + std::to_string(count) + " back");
+    }
+  }
 
  private:
   void Flush() const {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 namespace wb {
@@ -33,6 +34,19 @@ TEST(RecordSpool, GivesBackEveryRecordInOrderAsOftenAsItIsRead) {
   std::vector<int64_t> records;
   for (int64_t r; early.Next(&r);) records.push_back(r);
   EXPECT_EQ(records, expected);
+}
+
+TEST(RecordSpool, ReadsAnyRangeBackIncludingRecordsNotYetWritten) {
+  RecordSpool<int64_t> spool("test records");
+  const int64_t count = static_cast<int64_t>(RecordSpool<int64_t>::kBlockRecords + 10);
+  for (int64_t i = 0; i < count; ++i) spool.Append(3 * i);
+  std::vector<int64_t> range;
+  spool.ReadRange(RecordSpool<int64_t>::kBlockRecords - 2, 5, &range);  // across the block still in memory
+  EXPECT_EQ(range, (std::vector<int64_t>{3 * (count - 12), 3 * (count - 11), 3 * (count - 10), 3 * (count - 9),
+                                          3 * (count - 8)}));
+  spool.ReadRange(7, 0, &range);
+  EXPECT_TRUE(range.empty());
+  EXPECT_THROW(spool.ReadRange(static_cast<size_t>(count) - 1, 2, &range), std::runtime_error);
 }
 
 TEST(RecordSpool, KeepsAPoseExactly) {

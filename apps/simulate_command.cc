@@ -100,6 +100,9 @@ void AddSimulateCommand(CLI::App& app) {
                   "Loops of the track (random: number of elements; spin: pairs of full turns)")
       ->capture_default_str();
   cmd->add_option("--seed", args->options.seed, "Master seed of every noise source")->capture_default_str();
+  cmd->add_option("--track-seed", args->options.track.seed,
+                  "Layout of the random track (its elements and directions); independent of --seed")
+      ->capture_default_str();
   cmd->add_option("-o,--output", args->output, "Dataset file to write (.mcap)")->required();
   cmd->add_option("--rate", args->options.sensor_rate_hz,
                   "Sensor frame rate in Hz (the real RM3 driver publishes at 20)")

@@ -95,18 +95,7 @@ PlaceCalibrationResult CalibratePlace(const std::string& dataset_path, const Pla
   // reference heading), and when it stops. (Not the first screw command: at a
   // brick place the follower already corrects the push of the deflected masts
   // while standing.)
-  TrackOptions track_options;
-  track_options.name = header.track;
-  track_options.loops = header.loops;
-  if (!header.parameters_json.empty()) {
-    const nlohmann::json p = nlohmann::json::parse(header.parameters_json);
-    if (p.contains("track")) {
-      const nlohmann::json& t = p["track"];
-      track_options.settle_s = t.value("settle_s", track_options.settle_s);
-      track_options.spin_rate_radps = t.value("spin_rate_radps", track_options.spin_rate_radps);
-      track_options.spin_warmup_turns = t.value("spin_warmup_turns", track_options.spin_warmup_turns);
-    }
-  }
+  const TrackOptions track_options = TrackOptionsOfDataset(header);
   const double settle_s = track_options.settle_s;
   result.turn_start_s = MakeTrack(track_options).TimeAfterTurning_s(2.0 * M_PI * track_options.spin_warmup_turns);
   bool turning = false;

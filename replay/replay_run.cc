@@ -232,6 +232,27 @@ void SensorModelFromParameters(const std::string& parameters_json, HallUnitGeome
   geometry->magnet_to_sensor_gap_m = h.value("magnet_to_sensor_gap_m", geometry->magnet_to_sensor_gap_m);
 }
 
+TrackOptions TrackOptionsOfDataset(const DatasetHeader& header) {
+  TrackOptions track;
+  track.name = header.track;
+  track.loops = header.loops;
+  if (header.parameters_json.empty()) return track;
+  const nlohmann::json p = nlohmann::json::parse(header.parameters_json);
+  if (!p.contains("track")) return track;
+  const nlohmann::json& t = p["track"];
+  // Not the dataset's seed: that seeds the noise; the random track's layout has its own (tracks.h).
+  track.seed = t.value("seed", track.seed);
+  track.speed_mps = t.value("speed_mps", track.speed_mps);
+  track.spin_rate_radps = t.value("spin_rate_radps", track.spin_rate_radps);
+  track.settle_s = t.value("settle_s", track.settle_s);
+  track.spin_warmup_turns = t.value("spin_warmup_turns", track.spin_warmup_turns);
+  if (t.contains("start")) {
+    const nlohmann::json& start = t["start"];
+    track.start = Pose2{start.at("x_m").get<double>(), start.at("y_m").get<double>(), start.at("yaw_rad").get<double>()};
+  }
+  return track;
+}
+
 NormalisedReading NormaliseReading(int whisker, const std::array<int16_t, 3>& reading_lsb,
                                    const HallSensorOptions& hall) {
   NormalisedReading normalised;
@@ -274,11 +295,7 @@ ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& opt
   std::vector<SensorHealthMonitor> monitors(kNumWhiskers, SensorHealthMonitor(health));
   SensorFaultInjector injector(options.faults, health.clip_lsb);
 
-  TrackOptions track_options;
-  track_options.name = header.track;
-  track_options.loops = header.loops;
-  track_options.seed = header.seed;
-  const Track track = MakeTrack(track_options);
+  const Track track = MakeTrack(TrackOptionsOfDataset(header));
 
   FrameSpool frame_poses("frame poses");
   RecordSpool<double> tip_errors_m("tip errors");

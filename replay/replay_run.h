@@ -19,7 +19,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "replay/dataset_reader.h"
 #include "replay/metrics.h"
+#include "robot_model/tracks.h"
 #include "slam/estimator.h"
 #include "whisker_model/sensor_faults.h"
 #include "whisker_model/whisker_inverse.h"
@@ -69,6 +71,13 @@ ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& opt
 // (robot_model SimulationOptionsToJson); defaults where a key is absent.
 void SensorModelFromParameters(const std::string& parameters_json, HallUnitGeometry* geometry,
                                HallSensorOptions* options);
+
+// The track a dataset was recorded on, whose loop starts split the metrics
+// into loops: name and loops from the header, the rest from the "parameters"
+// metadata (SimulationOptionsToJson); TrackOptions' defaults where a key is
+// absent (the simulation writes the track seed, the warm-up turns and the
+// start only when they differ from them).
+TrackOptions TrackOptionsOfDataset(const DatasetHeader& header);
 
 // A raw reading as place recognition takes it (EstimatorFrame::readings): each
 // axis mapped linearly from [-linear range, +linear range] to [0, 1].

@@ -190,6 +190,7 @@ nlohmann::json SimulationOptionsToJson(const SimulationOptions& o) {
                    {"gyro_turn_on_bias_radps", o.odometry.gyro_turn_on_bias_radps}};
   // Only when set, so the thesis tracks' recorded parameters (and bytes) stay as they were.
   if (o.track.spin_warmup_turns != 0) j["track"]["spin_warmup_turns"] = o.track.spin_warmup_turns;
+  if (o.track.seed != TrackOptions{}.seed) j["track"]["seed"] = o.track.seed;
   if (o.track.start) {
     j["track"]["start"] = {{"x_m", o.track.start->x_m}, {"y_m", o.track.start->y_m}, {"yaw_rad", o.track.start->yaw_rad}};
   }

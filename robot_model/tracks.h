@@ -50,7 +50,9 @@ struct TrackPiece {
 struct TrackOptions {
   std::string name = "circle";  // line, circle, u_shape, eight, random, spin
   int loops = 3;                // repeats; for "random" the number of elements
-  uint64_t seed = 0;            // for "random"
+  // For "random": its layout. The simulation keeps the default, so the random
+  // track is one route whatever a dataset's --seed (which seeds the noise).
+  uint64_t seed = 0;
   double speed_mps = 0.2;
   double spin_rate_radps = 0.3;
   double accel_mps2 = 0.2;

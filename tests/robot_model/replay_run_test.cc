@@ -14,6 +14,7 @@
 #include "apps/simulation_dataset.h"
 #include "replay/trajectory.h"
 #include "robot_model/simulation.h"
+#include "robot_model/tracks.h"
 
 namespace wb {
 namespace {
@@ -80,6 +81,28 @@ TEST(Replay, FewerWhiskersSeeFewerContacts) {
   const ReplayResult few = RunReplay(LineDataset().path, n6, ::testing::TempDir() + "/replay_n6");
   EXPECT_LT(few.tip_error.count, s2.tip_error.count);
   EXPECT_EQ(few.json["enabled_whiskers"].get<int>(), 8);
+}
+
+TEST(Replay, SplitsARandomTrackIntoTheLoopsTheSimulationDrove) {
+  // The random track's layout has its own seed, not the dataset's noise seed:
+  // the replay must rebuild the very track the simulation drove, or its loop
+  // ends (and every per-loop error) fall elsewhere.
+  SimulationOptions options;
+  options.seed = 3;
+  options.track.name = "random";
+  options.track.loops = 2;
+  options.track.seed = 2;
+  options.max_duration_s = MakeTrack(options.track).loop_start_s()[1] + 10.0;  // into the second element
+  const std::string path = ::testing::TempDir() + "/replay_random.mcap";
+  DatasetWriter writer(path, MakeDatasetInfo(options, "whiskerbench test"));
+  const SimulationStats stats = Simulate(options, [&](const SimFrame& frame) { writer.Write(frame); });
+  writer.Close();
+  const ReplayResult result = RunReplay(path, ReplayOptions{}, ::testing::TempDir() + "/replay_random");
+  ASSERT_EQ(result.odometry_per_loop.size(), 2u);
+  ASSERT_EQ(stats.odom_rmse_at_loop_end_m.size(), 2u);
+  for (size_t k = 0; k < 2; ++k) {
+    EXPECT_NEAR(result.odometry_per_loop[k].up_to_loop_end.rmse_m, stats.odom_rmse_at_loop_end_m[k], 1e-9) << k;
+  }
 }
 
 TEST(Replay, UnknownConfigurationAndEstimatorAreRejected) {

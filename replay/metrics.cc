@@ -106,10 +106,10 @@ Eigen::MatrixXd Umeyama(const PosePairs& pairs, Eigen::Index m, bool with_scale)
   return similarity;
 }
 
-// The value of 0-based rank `rank` in ascending order among the errors, of
-// which `count` lie in [lo, hi] and `below` below lo. Narrows [lo, hi] to the
-// histogram bin holding the rank (bins are contiguous value ranges, as the bin
-// index is monotone in the value) until the errors in it can be held.
+// The value of 0-based rank `rank` in ascending order among the `count`
+// errors, all finite and in [lo, hi]. Narrows [lo, hi] to the histogram bin
+// holding the rank (bins are contiguous value ranges, as the bin index is
+// monotone in the value) until the errors in it can be held.
 double ValueAtRank(const ErrorStream& errors, size_t rank, double lo, double hi, size_t count) {
   constexpr int kBins = 4096;
   size_t below = 0;
@@ -329,6 +329,10 @@ ErrorStatistics ComputeStreamedErrorStatistics(const ErrorStream& errors_m) {
   stats.min_m = std::numeric_limits<double>::infinity();
   stats.max_m = -std::numeric_limits<double>::infinity();
   errors_m([&](double e) {
+    if (!std::isfinite(e)) {
+      throw std::invalid_argument("ComputeErrorStatistics: error " + std::to_string(stats.count) + " is " +
+                                  std::to_string(e) + "; expected finite errors");
+    }
     ++stats.count;
     sum += e;
     stats.sse_m2 += e * e;

@@ -5,7 +5,8 @@
 // (calibrated on the dataset's seeded rig sweep, zeroed on the first frames
 // while the robot stands still) to tip points; the estimator sees odometry,
 // IMU and those tips; the result is scored against ground truth with the
-// metrics module (thesis eq. 1 per loop, centralized, evo APE/RPE).
+// metrics module (thesis eq. 1 per loop, centralized, evo APE/RPE), read in
+// passes from temporary files that hold every frame's poses (record_spool.h).
 //
 // Outputs in the run folder: groundtruth.tum, odom.tum, estimate.tum (TUM,
 // evo-readable), map.pcd (binary PCD, x y z float32), result.json (every

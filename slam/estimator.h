@@ -58,7 +58,7 @@ class Estimator {
   // Visits the optimised pose T_world_robot of every frame processed so far,
   // in processing order (a pose graph corrects past poses). Returns false,
   // visiting nothing, for an estimator that never revises the past: its poses
-  // are what Process returned. A visitor, not a list: a 1 km run has a million
+  // are what Process returned. A visitor, not a list: a 1 km run has 537 588
   // frames, which the estimators keep on disk (record_spool.h).
   virtual bool VisitOptimisedTrajectory(const std::function<void(const Eigen::Isometry3d&)>&) const { return false; }
   // Loop closures accepted into the estimate, and how many candidates were

@@ -1,16 +1,21 @@
 #pragma once
 
 // An append-only sequence of fixed-size records kept in an anonymous
-// temporary file, read back from the start as often as needed. Per-frame data
-// of a long run (poses of every frame, for the optimised trajectory and the
-// metrics) lives here rather than in memory, so a replay's memory is bounded
-// by the map and not by the run's length (a 1 km run has about a million
-// frames). It sits in slam/ because the estimators spool their per-frame poses;
-// replay/ (which depends on slam/) uses it for its own.
+// temporary file (in TMPDIR, else /tmp; unlinked at once), read back from the
+// start as often as needed. Per-frame data of a long run (every frame's poses,
+// for the optimised trajectory and the metrics) lives here rather than in
+// memory, so it does not grow a replay's memory (a 1 km run has 537 588
+// frames). It sits in slam/ because the estimators spool their per-frame
+// poses; replay/ (which depends on slam/) uses it for its own.
 
 #include <Eigen/Geometry>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -28,8 +33,18 @@ class RecordSpool {
   static constexpr size_t kBlockRecords = 4096;
 
   // `what` names the data in error messages ("frame poses").
-  explicit RecordSpool(std::string what) : what_(std::move(what)), file_(std::tmpfile(), &std::fclose) {
-    if (file_ == nullptr) Fail("cannot create a temporary file (is TMPDIR writable?)");
+  explicit RecordSpool(std::string what) : what_(std::move(what)), file_(nullptr, &std::fclose) {
+    const char* tmpdir = std::getenv("TMPDIR");
+    const std::string dir = tmpdir != nullptr && *tmpdir != '\0' ? tmpdir : "/tmp";
+    std::string path = dir + "/whiskerbench-spool-XXXXXX";
+    const int fd = mkstemp(path.data());
+    if (fd < 0) Fail("cannot create a temporary file in '" + dir + "' (TMPDIR): " + std::strerror(errno));
+    unlink(path.c_str());  // the file goes when it is closed, however the program ends
+    file_.reset(fdopen(fd, "w+b"));
+    if (file_ == nullptr) {
+      close(fd);
+      Fail("cannot open the temporary file in '" + dir + "'");
+    }
     block_.reserve(kBlockRecords);
   }
 

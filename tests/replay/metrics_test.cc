@@ -140,8 +140,13 @@ TEST(ComputeErrorStatistics, TakesTheMiddleValueForAnOddCountAndRejectsNone) {
   EXPECT_THROW(ComputeErrorStatistics({}), std::invalid_argument);
 }
 
+TEST(ComputeErrorStatistics, RejectsAnErrorThatIsNotFinite) {
+  EXPECT_THROW(ComputeErrorStatistics({1.0, std::nan(""), 2.0}), std::invalid_argument);
+  EXPECT_THROW(ComputeErrorStatistics({1.0, INFINITY}), std::invalid_argument);
+}
+
 TEST(ComputeStreamedErrorStatistics, FindsTheExactMedianOfMoreErrorsThanItHolds) {
-  // Errors in passes (a million-frame replay's): the median narrows a
+  // Errors in passes (a long replay's, read from disk): the median narrows a
   // histogram, so it must stay exact when many errors share a bin or a value
   // and when the middle ranks fall in different bins.
   std::mt19937_64 random(7);

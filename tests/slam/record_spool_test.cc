@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <cstdlib>
+#include <string>
 #include <stdexcept>
 #include <vector>
 
@@ -47,6 +49,24 @@ TEST(RecordSpool, ReadsAnyRangeBackIncludingRecordsNotYetWritten) {
   spool.ReadRange(7, 0, &range);
   EXPECT_TRUE(range.empty());
   EXPECT_THROW(spool.ReadRange(static_cast<size_t>(count) - 1, 2, &range), std::runtime_error);
+}
+
+TEST(RecordSpool, SaysWhichFolderItCannotWriteTo) {
+  const char* previous = std::getenv("TMPDIR");
+  const std::string saved = previous != nullptr ? previous : "";
+  setenv("TMPDIR", "/nonexistent-whiskerbench-dir", 1);
+  try {
+    RecordSpool<int64_t> spool("test records");
+    ADD_FAILURE() << "made a spool in a folder that does not exist";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("test records"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("/nonexistent-whiskerbench-dir"), std::string::npos) << e.what();
+  }
+  if (previous != nullptr) {
+    setenv("TMPDIR", saved.c_str(), 1);
+  } else {
+    unsetenv("TMPDIR");
+  }
 }
 
 TEST(RecordSpool, KeepsAPoseExactly) {

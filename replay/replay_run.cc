@@ -23,7 +23,9 @@ namespace wb {
 
 namespace {
 
-StampedPose Stamped(int64_t stamp_ns, const Eigen::Isometry3d& T) { return {static_cast<double>(stamp_ns) * 1e-9, T}; }
+double StampSeconds(int64_t stamp_ns) { return static_cast<double>(stamp_ns) * 1e-9; }
+
+StampedPose Stamped(int64_t stamp_ns, const Eigen::Isometry3d& T) { return {StampSeconds(stamp_ns), T}; }
 
 nlohmann::json ThesisErrorsJson(const ThesisErrors& e) {
   return {{"rmse_m", e.rmse_m}, {"centralized_rmse_m", e.centralized_rmse_m}, {"count", e.count}};
@@ -55,8 +57,7 @@ class SpooledPairs : public PosePairs {
   SpooledPairs(const FrameSpool& frames, Path path) : frames_(frames), path_(path) {}
   size_t size() const override { return frames_.size(); }
   void ForEach(const Visitor& visit) const override {
-    FrameSpool::Reader reader = frames_.Read();
-    for (FramePoses f; reader.Next(&f);) visit(PoseOf(f, Path::kGroundTruth), PoseOf(f, path_));
+    frames_.ForEach([&](const FramePoses& f) { visit(PoseOf(f, Path::kGroundTruth), PoseOf(f, path_)); });
   }
 
  private:
@@ -66,8 +67,7 @@ class SpooledPairs : public PosePairs {
 
 PoseStream SpooledPath(const FrameSpool& frames, Path path) {
   return [&frames, path](const std::function<void(const StampedPose&)>& visit) {
-    FrameSpool::Reader reader = frames.Read();
-    for (FramePoses f; reader.Next(&f);) visit(PoseOf(f, path));
+    frames.ForEach([&](const FramePoses& f) { visit(PoseOf(f, path)); });
   };
 }
 
@@ -87,10 +87,9 @@ LoopClosureCounts ScoreLoopClosures(const std::vector<LoopClosure>& accepted, in
   std::set<int64_t> closure_stamps_ns;
   for (const LoopClosure& c : accepted) closure_stamps_ns.insert({c.from_stamp_ns, c.to_stamp_ns});
   std::map<int64_t, Eigen::Isometry3d> truth_at;  // ground truth at the closures' stamps only
-  FrameSpool::Reader reader = frames.Read();
-  for (FramePoses f; reader.Next(&f);) {
+  frames.ForEach([&](const FramePoses& f) {
     if (closure_stamps_ns.count(f.stamp_ns) != 0) truth_at[f.stamp_ns] = FromPoseRecord(f.ground_truth);
-  }
+  });
   LoopClosureCounts counts;
   counts.accepted = static_cast<int>(accepted.size());
   counts.rejected = rejected;
@@ -398,7 +397,7 @@ ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& opt
 
   // Loop ends: the start of the next loop; the last loop ends with the data
   // (which may stop early, simulate --duration).
-  const double last_stamp_s = Stamped(last_stamp_ns, Eigen::Isometry3d::Identity()).stamp_s;
+  const double last_stamp_s = StampSeconds(last_stamp_ns);
   std::vector<double> loop_ends_s;
   for (size_t k = 1; k < track.loop_start_s().size(); ++k) {
     if (track.loop_start_s()[k] < last_stamp_s) loop_ends_s.push_back(track.loop_start_s()[k]);
@@ -409,10 +408,8 @@ ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& opt
   result.odometry_per_loop = ComputeThesisErrorsPerLoop(odometry, loop_ends_s);
   result.estimate_per_loop = ComputeThesisErrorsPerLoop(estimate, loop_ends_s);
   if (tip_errors_m.size() > 0) {
-    result.tip_error = ComputeStreamedErrorStatistics([&tip_errors_m](const std::function<void(double)>& visit) {
-      RecordSpool<double>::Reader reader = tip_errors_m.Read();
-      for (double e; reader.Next(&e);) visit(e);
-    });
+    result.tip_error = ComputeStreamedErrorStatistics(
+        [&tip_errors_m](const std::function<void(double)>& visit) { tip_errors_m.ForEach(visit); });
   }
   const std::vector<Eigen::Vector3d> map = estimator->Map();
   result.map_points = map.size();

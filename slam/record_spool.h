@@ -74,13 +74,7 @@ class RecordSpool {
     friend class RecordSpool;
     explicit Reader(const RecordSpool* spool) : spool_(spool) {}
     void Load() {
-      spool_->Flush();  // records appended since the reader was made
-      const size_t count = std::min(kBlockRecords, spool_->size_ - read_);
-      block_.resize(count);
-      if (std::fseek(spool_->file_.get(), static_cast<long>(read_ * sizeof(Record)), SEEK_SET) != 0 ||
-          std::fread(block_.data(), sizeof(Record), count, spool_->file_.get()) != count) {
-        spool_->Fail("cannot read record " + std::to_string(read_) + " back");
-      }
+      spool_->ReadRange(read_, std::min(kBlockRecords, spool_->size_ - read_), &block_);
       index_ = 0;
     }
     const RecordSpool* spool_;
@@ -92,7 +86,15 @@ class RecordSpool {
   // One reader at a time: the readers, ReadRange and Append share the file position.
   Reader Read() const { return Reader(this); }
 
-  // Records [first, first + count) into `out` (replacing its contents).
+  // Calls visit(record) for every record, in order.
+  template <typename Visit>
+  void ForEach(Visit&& visit) const {
+    Reader reader = Read();
+    for (Record record; reader.Next(&record);) visit(record);
+  }
+
+  // Records [first, first + count) into `out` (replacing its contents); the
+  // records still in memory are written first.
   void ReadRange(size_t first, size_t count, std::vector<Record>* out) const {
     if (first + count > size_) {
       Fail("records " + std::to_string(first) + " + " + std::to_string(count) + " asked of " + std::to_string(size_));

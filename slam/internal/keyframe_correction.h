@@ -19,10 +19,9 @@ namespace internal {
 inline void CorrectFrames(const RecordSpool<PoseRecord>& T_odom_frame, const std::vector<int>& first_frame,
                           const std::vector<Se2>& correction,
                           const std::function<void(const Eigen::Isometry3d&)>& visit) {
-  RecordSpool<PoseRecord>::Reader frames = T_odom_frame.Read();
-  PoseRecord record;
-  size_t k = 0;
-  for (size_t i = 0; frames.Next(&record); ++i) {
+  size_t i = 0;  // frame index
+  size_t k = 0;  // keyframe at or before it
+  T_odom_frame.ForEach([&](const PoseRecord& record) {
     while (k + 1 < first_frame.size() && static_cast<size_t>(first_frame[k + 1]) <= i) ++k;
     Se2 C = correction[k];
     if (k + 1 < first_frame.size()) {
@@ -31,7 +30,8 @@ inline void CorrectFrames(const RecordSpool<PoseRecord>& T_odom_frame, const std
       C = Interpolate(correction[k], correction[k + 1], s);
     }
     visit(LiftToIsometry3d(C) * FromPoseRecord(record));
-  }
+    ++i;
+  });
 }
 
 }  // namespace internal

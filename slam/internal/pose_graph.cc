@@ -3,6 +3,8 @@
 #include <ceres/ceres.h>
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <algorithm>
 #include <array>
 #include <stdexcept>
 #include <string>
@@ -38,7 +40,132 @@ class Se2ErrorTerm {
   Eigen::Matrix3d sqrt_information_;
 };
 
+// Covariances of relative poses, with the error convention of the residual:
+// translation error in the first frame, then yaw error.
+
+// Of A * B, from those of A (in A's parent frame) and of B (in A's frame).
+Eigen::Matrix3d ComposedCovariance(const Se2& A, const Eigen::Matrix3d& covariance_A,
+                                   const Eigen::Matrix3d& covariance_B, const Se2& B) {
+  // A turn of A swings B's translation about A's end.
+  const Eigen::Vector2d lever = A.rotation() * B.translation();
+  Eigen::Matrix3d J_A = Eigen::Matrix3d::Identity();
+  J_A(0, 2) = -lever.y();
+  J_A(1, 2) = lever.x();
+  Eigen::Matrix3d J_B = Eigen::Matrix3d::Identity();
+  J_B.topLeftCorner<2, 2>() = A.rotation();
+  return J_A * covariance_A * J_A.transpose() + J_B * covariance_B * J_B.transpose();
+}
+
+// Of A^-1, from that of A.
+Eigen::Matrix3d InverseCovariance(const Se2& A, const Eigen::Matrix3d& covariance_A) {
+  const Eigen::Matrix2d Rt = A.rotation().transpose();
+  const Eigen::Vector2d back = Rt * A.translation();
+  Eigen::Matrix3d J = Eigen::Matrix3d::Zero();
+  J.topLeftCorner<2, 2>() = -Rt;
+  J(0, 2) = -back.y();
+  J(1, 2) = back.x();
+  J(2, 2) = -1.0;
+  return J * covariance_A * J.transpose();
+}
+
+// Two measurements of one relative pose as one: the information-weighted mean
+// (exact here, the residual is linear in the measurement) and the summed information.
+void FuseInto(PoseGraphEdge* fused, const PoseGraphEdge& other) {
+  const Se2& a = fused->T_from_to;
+  const Se2& b = other.T_from_to;
+  const Eigen::Vector3d v_a(a.x_m, a.y_m, a.yaw_rad);
+  const Eigen::Vector3d v_b(b.x_m, b.y_m, a.yaw_rad + NormalizeAngle(b.yaw_rad - a.yaw_rad));
+  const Eigen::Matrix3d information = fused->information + other.information;
+  const Eigen::Vector3d v = information.ldlt().solve(fused->information * v_a + other.information * v_b);
+  fused->T_from_to = {v.x(), v.y(), NormalizeAngle(v.z())};
+  fused->information = information;
+}
+
 }  // namespace
+
+void PoseGraph2d::MergeNode(int node, int into, const Eigen::Matrix3d& offset_covariance) {
+  if (node <= 0 || node >= size() || into < 0 || into >= size() || into == node) {
+    throw std::invalid_argument("cannot merge pose graph node " + std::to_string(node) + " into " +
+                                std::to_string(into) + " of " + std::to_string(size()) +
+                                " (node 0 and merging a node into itself are not allowed)");
+  }
+  const Se2 T_into_node = pose(into).inverse() * pose(node);
+  const Se2 T_node_into = T_into_node.inverse();
+  const Eigen::Matrix3d covariance_node_into = InverseCovariance(T_into_node, offset_covariance);
+  std::vector<PoseGraphEdge> edges;
+  std::vector<PoseGraphEdge> moved;
+  for (const PoseGraphEdge& e : edges_) {
+    if (e.from != node && e.to != node) {
+      edges.push_back(e);
+      continue;
+    }
+    PoseGraphEdge m = e;
+    m.tag = -1;
+    const Eigen::Matrix3d covariance = e.information.inverse();
+    if (e.to == node) {
+      m.to = into;
+      m.T_from_to = e.T_from_to * T_node_into;
+      m.information = ComposedCovariance(e.T_from_to, covariance, covariance_node_into, T_node_into).inverse();
+    } else {
+      m.from = into;
+      m.T_from_to = T_into_node * e.T_from_to;
+      m.information = ComposedCovariance(T_into_node, offset_covariance, covariance, e.T_from_to).inverse();
+    }
+    if (m.from == m.to) continue;
+    moved.push_back(m);
+  }
+  for (const PoseGraphEdge& m : moved) {
+    const auto parallel = std::find_if(edges.begin(), edges.end(), [&m](const PoseGraphEdge& e) {
+      return e.tag < 0 && e.from == m.from && e.to == m.to && e.huber_scale == m.huber_scale;
+    });
+    if (parallel == edges.end()) {
+      edges.push_back(m);
+    } else {
+      FuseInto(&*parallel, m);
+    }
+  }
+  EraseNode(node, std::move(edges));
+}
+
+bool PoseGraph2d::RemoveChainNode(int node) {
+  if (node <= 0 || node >= size()) return false;
+  int in = -1;
+  int out = -1;
+  int touching = 0;
+  for (size_t e = 0; e < edges_.size(); ++e) {
+    if (edges_[e].from != node && edges_[e].to != node) continue;
+    ++touching;
+    if (edges_[e].huber_scale > 0.0) return false;
+    if (edges_[e].to == node) in = static_cast<int>(e);
+    if (edges_[e].from == node) out = static_cast<int>(e);
+  }
+  if (touching != 2 || in < 0 || out < 0) return false;
+  const PoseGraphEdge& a_node = edges_[static_cast<size_t>(in)];
+  const PoseGraphEdge& node_b = edges_[static_cast<size_t>(out)];
+  PoseGraphEdge joined;
+  joined.from = a_node.from;
+  joined.to = node_b.to;
+  joined.T_from_to = a_node.T_from_to * node_b.T_from_to;
+  joined.information = ComposedCovariance(a_node.T_from_to, a_node.information.inverse(),
+                                          node_b.information.inverse(), node_b.T_from_to)
+                           .inverse();
+  std::vector<PoseGraphEdge> edges;
+  for (const PoseGraphEdge& e : edges_) {
+    if (e.from != node && e.to != node) edges.push_back(e);
+  }
+  if (joined.from != joined.to) edges.push_back(joined);
+  EraseNode(node, std::move(edges));
+  return true;
+}
+
+void PoseGraph2d::EraseNode(int node, std::vector<PoseGraphEdge> edges) {
+  for (PoseGraphEdge& e : edges) {
+    if (e.from > node) --e.from;
+    if (e.to > node) --e.to;
+  }
+  edges_ = std::move(edges);
+  poses_.erase(poses_.begin() + node);
+}
 
 int PoseGraph2d::AddNode(const Se2& T_world_node) {
   poses_.push_back(T_world_node);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <limits>
 
 #include "slam/internal/keyframe_correction.h"
@@ -56,6 +57,11 @@ std::vector<internal::NamedParameter> Fields(CoreOptions& o) {
           {"loop_sigma_rad", &o.loop_sigma_rad},
           {"loop_huber_scale", &o.loop_huber_scale},
           {"optimiser_iterations", &o.optimiser_iterations},
+          {"merge_revisits", &o.merge_revisits},
+          {"merge_lag_m", &o.merge_lag_m},
+          {"merge_radius_m", &o.merge_radius_m},
+          {"merge_max_yaw_rad", &o.merge_max_yaw_rad},
+          {"merge_kept_passes", &o.merge_kept_passes},
           {"place_threshold", &o.place_threshold},
           {"place_window_frames", &o.place_window_frames},
           {"heading_drift_estimation", &o.heading_drift_estimation},
@@ -73,10 +79,11 @@ std::vector<internal::NamedParameter> Fields(CoreOptions& o) {
 Se2 Scaled(const Se2& T, double scale) { return {scale * T.x_m, scale * T.y_m, T.yaw_rad}; }
 
 struct Node {
+  int64_t id = 0;  // creation order; also the tag of its odometry edge in the pose graph
   Se2 T_odom_node;
   Se2 T_previous_node;     // raw odometry motion from the previous node
-  int odometry_edge = -1;  // its edge in the pose graph
   bool reversing = false;  // driven backwards (odometry motion from the previous node)
+  bool placed = false;     // in a scan that closed a loop: registered against an earlier pass
   Eigen::Isometry3d T_odom_node_3d = Eigen::Isometry3d::Identity();
   double travel_m = 0.0;  // odometry path length at the node
   double yaw_adjust_rad = 0.0;  // heading drift added to the motion from the previous node
@@ -90,6 +97,28 @@ struct Node {
   // node's first frame, and whether the whiskers touched anything in that frame.
   SuperTemplate place_template;
   bool place_touching = false;
+};
+
+// A node that left the live window (merge_lag_m behind the robot), in
+// creation order: its pose is from now on T_world_host * T_host_node, with
+// the host itself if it was kept, else the earlier pass's node it was merged into.
+struct DecidedNode {
+  int64_t id = 0;
+  int first_frame = 0;
+  Se2 T_odom_node;
+  int64_t host_id = 0;
+  Se2 T_host_node;
+  size_t tips_first = 0;
+  size_t tips_count = 0;
+};
+
+// What the heading-drift fit needs of a decided node (within heading_drift_window_s).
+struct DecidedHeading {
+  int64_t stamp_ns = 0;
+  double previous_yaw_rad = 0.0;  // odometry turn from the node before
+  double odom_yaw_rad = 0.0;
+  int64_t host_id = 0;
+  Se2 T_host_node;
 };
 
 SuperTemplateOptions PlaceTemplateOptions(const CoreOptions& o) {
@@ -138,6 +167,7 @@ class CoreEstimator : public Estimator {
         RefreshScale();
         OpenNode(frame, T_odom_robot, frame_index);
         MaybeCloseScan();
+        DecideOldNodes();
       }
     }
 
@@ -151,10 +181,15 @@ class CoreEstimator : public Estimator {
     return LiftToIsometry3d(Correction(static_cast<int>(nodes_.size()) - 1)) * frame.T_odom_robot;
   }
 
+  // Every node's tips, merged ones included, at the final poses.
   std::vector<Eigen::Vector3d> Map() const override {
     const internal::PoseGraph2d graph = FinalGraph();
     internal::VoxelMap map(voxel_size_m_);
-    for (size_t k = 0; k < nodes_.size(); ++k) {
+    decided_.ForEach([&](const DecidedNode& d) {
+      const Se2 T_world_node = graph.pose(IndexOf(d.host_id)) * d.T_host_node;
+      for (const Eigen::Vector3d& p : TipsAt(d.tips_first, d.tips_count)) map.Insert(T_world_node * p);
+    });
+    for (size_t k = decided_live_; k < nodes_.size(); ++k) {
       const Se2& T_world_node = graph.pose(static_cast<int>(k));
       for (const Eigen::Vector3d& p : k + 1 == nodes_.size() ? open_node_tips_.Points() : NodeTips(k)) {
         map.Insert(T_world_node * p);
@@ -165,13 +200,23 @@ class CoreEstimator : public Estimator {
 
   bool VisitOptimisedTrajectory(const std::function<void(const Eigen::Isometry3d&)>& visit) const override {
     const internal::PoseGraph2d graph = FinalGraph();
-    std::vector<int> first_frame;
-    std::vector<Se2> correction;
-    for (size_t k = 0; k < nodes_.size(); ++k) {
-      first_frame.push_back(nodes_[k].first_frame);
-      correction.push_back(graph.pose(static_cast<int>(k)) * nodes_[k].T_odom_node.inverse());
-    }
-    internal::CorrectFrames(T_odom_frame_, first_frame, correction, visit);
+    RecordSpool<DecidedNode>::Reader decided = decided_.Read();
+    size_t live = decided_live_;  // then the live window's nodes
+    internal::CorrectFrames(
+        T_odom_frame_,
+        [&](internal::KeyframeCorrection* keyframe) {
+          DecidedNode d;
+          if (decided.Next(&d)) {
+            *keyframe = {d.first_frame, graph.pose(IndexOf(d.host_id)) * d.T_host_node * d.T_odom_node.inverse()};
+            return true;
+          }
+          if (live == nodes_.size()) return false;
+          *keyframe = {nodes_[live].first_frame,
+                       graph.pose(static_cast<int>(live)) * nodes_[live].T_odom_node.inverse()};
+          ++live;
+          return true;
+        },
+        visit);
     return true;
   }
 
@@ -182,7 +227,12 @@ class CoreEstimator : public Estimator {
     return internal::ParametersToJson(Fields(copy));
   }
   nlohmann::json Statistics() const override {
-    return {{"loop_candidates_rejected", rejected_}, {"loop_candidates_rejected_by_place_recognition", place_rejected_}};
+    return {{"loop_candidates_rejected", rejected_},
+            {"loop_candidates_rejected_by_place_recognition", place_rejected_},
+            {"nodes_made", next_id_},
+            {"nodes_merged", merged_},
+            {"graph_nodes", graph_.size()},
+            {"graph_edges", graph_.edges().size()}};
   }
 
  private:
@@ -202,11 +252,20 @@ class CoreEstimator : public Estimator {
 
   double CurrentScale() const { return options_.scale_estimation ? scale_estimator_.scale() : 1.0; }
 
+  // The odometry edges still as made (tagged with their node's id); a merge re-expressed the others.
   void RescaleOdometryEdges(double scale, internal::PoseGraph2d* graph) const {
-    for (const Node& node : nodes_) {
-      if (node.odometry_edge < 0) continue;
-      graph->set_measurement(static_cast<size_t>(node.odometry_edge), OdometryMotion(node, scale));
+    for (size_t e = 0; e < graph->edges().size(); ++e) {
+      const int64_t id = graph->edges()[e].tag;
+      if (id >= 0) graph->set_measurement(e, OdometryMotion(nodes_[static_cast<size_t>(IndexOf(id))], scale));
     }
+  }
+
+  // The live node with this id (nodes_ is in id order).
+  int IndexOf(int64_t id) const {
+    const auto it = std::lower_bound(nodes_.begin(), nodes_.end(), id,
+                                     [](const Node& node, int64_t value) { return node.id < value; });
+    if (it == nodes_.end() || it->id != id) throw std::logic_error("core: node " + std::to_string(id) + " is gone");
+    return static_cast<int>(it - nodes_.begin());
   }
 
   // The odometry edge's measurement into 'node': its odometry motion, scaled,
@@ -219,18 +278,28 @@ class CoreEstimator : public Estimator {
 
   // Refits the heading drift on the nodes up to 'anchor' (which just closed a
   // loop) within heading_drift_window_s: the graph's heading there is held by
-  // the loop closures.
+  // the loop closures. The samples run back over the live window's nodes, then
+  // the decided ones (a merged node at its host's pose and offset).
   void UpdateHeadingDrift(int anchor) {
     if (!options_.heading_drift_estimation) return;
     const double end_s = static_cast<double>(nodes_[static_cast<size_t>(anchor)].stamp_ns) * 1e-9;
     std::vector<internal::HeadingDriftSample> samples;
-    double turned_rad = 0.0;  // odometry heading change from the anchor back to node n
-    for (int n = anchor; n >= 0; --n) {
+    double turned_rad = 0.0;  // odometry heading change from the anchor back to the node
+    const auto add = [&](int64_t stamp_ns, double previous_yaw_rad, double world_yaw_rad, double odom_yaw_rad) {
+      const double stamp_s = static_cast<double>(stamp_ns) * 1e-9;
+      if (stamp_s < end_s - options_.heading_drift_window_s) return false;
+      samples.push_back({stamp_s, turned_rad, NormalizeAngle(world_yaw_rad - odom_yaw_rad)});
+      turned_rad -= previous_yaw_rad;  // nodes are a fraction of a turn apart: no wrap
+      return true;
+    };
+    bool more = true;
+    for (int n = anchor; more && n >= static_cast<int>(decided_live_); --n) {
       const Node& node = nodes_[static_cast<size_t>(n)];
-      const double stamp_s = static_cast<double>(node.stamp_ns) * 1e-9;
-      if (stamp_s < end_s - options_.heading_drift_window_s) break;
-      samples.push_back({stamp_s, turned_rad, NormalizeAngle(graph_.pose(n).yaw_rad - node.T_odom_node.yaw_rad)});
-      turned_rad -= node.T_previous_node.yaw_rad;  // nodes are a fraction of a turn apart: no wrap
+      more = add(node.stamp_ns, node.T_previous_node.yaw_rad, graph_.pose(n).yaw_rad, node.T_odom_node.yaw_rad);
+    }
+    for (auto d = decided_headings_.rbegin(); more && d != decided_headings_.rend(); ++d) {
+      more = add(d->stamp_ns, d->previous_yaw_rad, (graph_.pose(IndexOf(d->host_id)) * d->T_host_node).yaw_rad,
+                 d->odom_yaw_rad);
     }
     std::reverse(samples.begin(), samples.end());
     for (size_t k = 1; k < samples.size(); ++k) {  // unwrap: neighbours differ by far less than pi
@@ -254,6 +323,7 @@ class CoreEstimator : public Estimator {
 
   void OpenNode(const EstimatorFrame& frame, const Se2& T_odom_robot, int frame_index) {
     Node node;
+    node.id = next_id_++;
     node.T_odom_node = T_odom_robot;
     node.T_odom_node_3d = frame.T_odom_robot;
     node.travel_m = travel_m_;
@@ -271,7 +341,6 @@ class CoreEstimator : public Estimator {
       const Se2 T_prev_node = prev.T_odom_node.inverse() * T_odom_robot;
       node.T_previous_node = T_prev_node;
       node.reversing = T_prev_node.x_m < 0.0;
-      node.odometry_edge = static_cast<int>(graph_.edges().size());
       if (heading_drift_.fitted) {
         node.yaw_adjust_rad = heading_drift_.rate_radps * static_cast<double>(node.stamp_ns - prev.stamp_ns) * 1e-9 +
                               heading_drift_.per_turn * T_prev_node.yaw_rad;
@@ -281,6 +350,7 @@ class CoreEstimator : public Estimator {
       edge.from = prev_index;
       edge.to = prev_index + 1;
       edge.T_from_to = OdometryMotion(node, scale_);
+      edge.tag = node.id;
       edge.information = OdometryInformation(T_prev_node, node.travel_m - prev.travel_m,
                                              static_cast<double>(node.stamp_ns - prev.stamp_ns) * 1e-9,
                                              static_cast<double>(node.stamp_ns - nodes_.front().stamp_ns) * 1e-9);
@@ -299,8 +369,10 @@ class CoreEstimator : public Estimator {
     node.tips_count = tips_.size() - node.tips_first;
   }
 
-  Cloud NodeTips(size_t k) const {
-    tips_.ReadRange(nodes_[k].tips_first, nodes_[k].tips_count, &tip_records_);
+  Cloud NodeTips(size_t k) const { return TipsAt(nodes_[k].tips_first, nodes_[k].tips_count); }
+
+  Cloud TipsAt(size_t first, size_t count) const {
+    tips_.ReadRange(first, count, &tip_records_);
     Cloud tips_node_m;
     tips_node_m.reserve(tip_records_.size());
     for (const TipRecord& r : tip_records_) tips_node_m.emplace_back(r.xyz[0], r.xyz[1], r.xyz[2]);
@@ -353,6 +425,85 @@ class CoreEstimator : public Estimator {
       graph_.Optimise(options_.optimiser_iterations);
       UpdateHeadingDrift(anchor);
     }
+  }
+
+  // Nodes leave the live window merge_lag_m of travel after they were made
+  // (not while in the open scan). One covering ground an earlier pass mapped
+  // is merged into that pass's node; the others stay as the map's nodes.
+  void DecideOldNodes() {
+    while (decided_live_ + 1 < nodes_.size()) {
+      const size_t w = decided_live_;
+      const Node& node = nodes_[w];
+      if (travel_m_ - node.travel_m < options_.merge_lag_m) break;
+      if (scan_first_node_ >= 0 && static_cast<int>(w) >= scan_first_node_) break;
+      const int host = options_.merge_revisits ? CoveringNode(w) : -1;
+      // A merged node keeps its pose relative to the host from now on: not
+      // before a loop closure at or after it has placed it.
+      if (host >= 0 && node.id > last_anchor_id_) break;
+      DecidedNode decided;
+      decided.id = node.id;
+      decided.first_frame = node.first_frame;
+      decided.T_odom_node = node.T_odom_node;
+      decided.tips_first = node.tips_first;
+      decided.tips_count = node.tips_count;
+      decided.host_id = node.id;
+      if (host >= 0) {
+        decided.host_id = nodes_[static_cast<size_t>(host)].id;
+        decided.T_host_node = graph_.pose(host).inverse() * graph_.pose(static_cast<int>(w));
+      }
+      decided_headings_.push_back(
+          {node.stamp_ns, node.T_previous_node.yaw_rad, node.T_odom_node.yaw_rad, decided.host_id, decided.T_host_node});
+      decided_.Append(decided);
+      if (host < 0) {
+        ++decided_live_;
+        continue;
+      }
+      // A node its own scan registered joins the host, its offset known to
+      // the loop edges' precision (taken as exact, the offsets fed each pass's
+      // guess back into the map: a shuttle's heading drifted pass by pass). A
+      // node between such scans (or past the last, at a dead end) only links
+      // its neighbours, so the map moves by measurements, not by a guess.
+      if (node.placed || !graph_.RemoveChainNode(static_cast<int>(w))) {
+        graph_.MergeNode(static_cast<int>(w), host, LoopCovariance());
+      }
+      nodes_.erase(nodes_.begin() + static_cast<std::ptrdiff_t>(w));
+      if (scan_first_node_ >= 0) --scan_first_node_;
+      ++merged_;
+    }
+    // Later anchors are live nodes, none older than the window's first.
+    const int64_t keep_ns = nodes_[decided_live_].stamp_ns - static_cast<int64_t>(options_.heading_drift_window_s * 1e9);
+    while (!decided_headings_.empty() && decided_headings_.front().stamp_ns < keep_ns) decided_headings_.pop_front();
+  }
+
+  // The nearest map node driven the same way within merge_radius_m and
+  // merge_max_yaw_rad of live node w, if merge_kept_passes earlier passes
+  // (told apart as in LoopCandidates) have one there; else -1.
+  int CoveringNode(size_t w) const {
+    const Node& node = nodes_[w];
+    int best = -1;
+    double best_m = std::numeric_limits<double>::infinity();
+    int passes = 0;
+    int previous = -1;
+    for (size_t n = 0; n < decided_live_; ++n) {
+      const Node& candidate = nodes_[n];
+      if (node.travel_m - candidate.travel_m < options_.loop_min_travel_gap_m) break;
+      if (candidate.reversing != node.reversing) continue;
+      const Se2 T_candidate_node = graph_.pose(static_cast<int>(n)).inverse() * graph_.pose(static_cast<int>(w));
+      const double distance_m = T_candidate_node.translation().norm();
+      if (distance_m > options_.merge_radius_m || std::abs(T_candidate_node.yaw_rad) > options_.merge_max_yaw_rad) {
+        continue;
+      }
+      if (previous < 0 ||
+          candidate.travel_m - nodes_[static_cast<size_t>(previous)].travel_m > 2.0 * options_.loop_search_radius_m) {
+        ++passes;
+      }
+      previous = static_cast<int>(n);
+      if (distance_m < best_m) {
+        best = static_cast<int>(n);
+        best_m = distance_m;
+      }
+    }
+    return passes >= options_.merge_kept_passes ? best : -1;
   }
 
   // The nearest node of each earlier pass within the search radius, most recent pass first.
@@ -514,16 +665,20 @@ class CoreEstimator : public Estimator {
       edge.from = candidate;
       edge.to = anchor;
       edge.T_from_to = fit.T_target_source;
-      edge.information = Eigen::Vector3d(1.0 / (options_.loop_sigma_m * options_.loop_sigma_m),
-                                         1.0 / (options_.loop_sigma_m * options_.loop_sigma_m),
-                                         1.0 / (options_.loop_sigma_rad * options_.loop_sigma_rad))
-                             .asDiagonal();
+      edge.information = LoopCovariance().inverse();
       edge.huber_scale = options_.loop_huber_scale;
       graph_.AddEdge(edge);
       accepted_.push_back(LoopClosureBetween(candidate, anchor, fit.T_target_source));
+      last_anchor_id_ = nodes_[static_cast<size_t>(anchor)].id;
+      for (int n = scan_first; n <= scan_last; ++n) nodes_[static_cast<size_t>(n)].placed = true;
       added = true;
     }
     return added;
+  }
+
+  Eigen::Matrix3d LoopCovariance() const {
+    const double sigma_m2 = options_.loop_sigma_m * options_.loop_sigma_m;
+    return Eigen::Vector3d(sigma_m2, sigma_m2, options_.loop_sigma_rad * options_.loop_sigma_rad).asDiagonal();
   }
 
   // The measured planar pose with the odometry's height and tilt between the two nodes.
@@ -549,6 +704,12 @@ class CoreEstimator : public Estimator {
     double xyz[3];
   };
   RecordSpool<TipRecord> tips_{"core keyframe tips"};  // every closed node's, in node order
+  RecordSpool<DecidedNode> decided_{"core decided nodes"};
+  size_t decided_live_ = 0;  // nodes_[0, decided_live_) are the map's; the rest is the live window
+  std::deque<DecidedHeading> decided_headings_;  // the decided nodes within heading_drift_window_s
+  int64_t next_id_ = 0;
+  int64_t last_anchor_id_ = -1;  // the latest node an accepted loop closure ends at
+  int merged_ = 0;
   mutable std::vector<TipRecord> tip_records_;        // NodeTips' buffer
   internal::VoxelMap open_node_tips_;
   internal::PoseGraph2d graph_;

@@ -89,6 +89,22 @@ struct CoreOptions {
   double loop_huber_scale = 2.0;  // whitened: residuals beyond 2 sigma count linearly
   int optimiser_iterations = 30;
 
+  // Revisits (a reduced pose graph, Johannsson et al., ICRA 2013): a node
+  // merge_lag_m of travel old that lies on ground an earlier pass mapped is
+  // merged into that pass's nearest node driven the same way (within
+  // merge_radius_m and merge_max_yaw_rad): it keeps its pose relative to that
+  // node, its edges move onto it and fuse with those of earlier revisits, and
+  // its tips stay in the map. So the graph grows with the ground covered, not
+  // with the run. false keeps every node (a full pose graph).
+  bool merge_revisits = true;
+  // After the loop closures of the scan the node is in: a scan ends within
+  // scan_max_length_m + scan_end_gap_m (1.8 m) of its first node, and the next
+  // box's scan is tried within about as much again.
+  double merge_lag_m = 4.0;
+  double merge_radius_m = 0.25;     // keyframe_distance_m: a pass's nodes are this far apart
+  double merge_max_yaw_rad = 0.3;   // beyond, the whiskers face other ground (keyframe_rotation_rad 0.2 per node)
+  int merge_kept_passes = 1;  // passes of a place kept in the graph before later ones merge
+
   // Place recognition (place_recognition.h) as one more test of a loop
   // candidate: the scan must look like the target pass in the raw whisker
   // fields too. Passes when the best difference score between their touching

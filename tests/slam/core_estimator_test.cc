@@ -162,12 +162,13 @@ int ClosuresBetweenLegs(const Estimator& estimator, int from_leg, int to_leg) {
 TEST(CoreEstimator, OlderPassesTakeTurnsWithTheMostRecentOnesAsLoopCandidates) {
   // Forward passes are legs 0, 2, 4, 6 and 8. Leg 8 has four earlier ones and
   // three are tested (loop_max_candidates): legs 6 and 4, and 2 or 0 in turn.
+  // Without merging revisits, which would leave only the first pass of each direction.
   const SyntheticRun run = ShuttleRun(9);
-  const auto in_turn = Replayed(run, nlohmann::json::object());
+  const auto in_turn = Replayed(run, {{"merge_revisits", false}});
   EXPECT_EQ(FalseClosures(*in_turn, run), 0);
   EXPECT_GT(ClosuresBetweenLegs(*in_turn, 6, 8), 0);
   EXPECT_GT(ClosuresBetweenLegs(*in_turn, 0, 8), 0);
-  const auto recent_only = Replayed(run, {{"loop_older_passes_in_turn", false}});
+  const auto recent_only = Replayed(run, {{"loop_older_passes_in_turn", false}, {"merge_revisits", false}});
   EXPECT_GT(ClosuresBetweenLegs(*recent_only, 2, 8), 0);
   EXPECT_EQ(ClosuresBetweenLegs(*recent_only, 0, 8), 0);
 }
@@ -178,7 +179,8 @@ TEST(CoreEstimator, TheGyroBiasTheLoopsMeasureKeepsTheHeadingOnAStretchWithNothi
   // 0.06 rad over the 6 m bare stretch unless the bias is taken out.
   constexpr int kLegs = 13;
   const SyntheticRun run = ShuttleRun(kLegs, 2e-3, 6.0);
-  const nlohmann::json gyro = {{"odom_sigma_yaw_per_s", 2e-3}};
+  // A full graph: merged revisits hold the heading between passes by themselves.
+  const nlohmann::json gyro = {{"odom_sigma_yaw_per_s", 2e-3}, {"merge_revisits", false}};
   nlohmann::json gyro_without_drift = gyro;
   gyro_without_drift["heading_drift_estimation"] = false;
   const auto with_drift = Replayed(run, gyro);
@@ -274,6 +276,37 @@ TEST(CoreEstimator, ReturnsAnOptimisedPoseForEveryFrameAndTheSameOnesEveryRun) {
   ASSERT_EQ(tb.size(), run.frames.size());
   for (size_t i = 0; i < ta.size(); ++i) ASSERT_TRUE(ta[i].matrix() == tb[i].matrix()) << "frame " << i;
   EXPECT_EQ(a->Map(), b->Map());
+}
+
+// The largest distance of an optimised frame pose from the truth.
+double WorstFrameError_m(const Estimator& estimator, const SyntheticRun& run) {
+  const std::vector<Eigen::Isometry3d> T_world_robot = OptimisedTrajectory(estimator);
+  double worst_m = 0.0;
+  for (size_t i = 0; i < T_world_robot.size(); ++i) {
+    worst_m = std::max(worst_m, (T_world_robot[i].translation() - run.T_world_robot[i].translation()).norm());
+  }
+  return worst_m;
+}
+
+TEST(CoreEstimator, MergingRevisitsStopsThePoseGraphGrowingWithTheRunAndKeepsTheEstimate) {
+  // A gyro bias the loop closures must hold, over 9 and over 17 legs of the same shuttle.
+  const SyntheticRun short_run = ShuttleRun(9, 5e-4);
+  const SyntheticRun long_run = ShuttleRun(17, 5e-4);
+  const auto merged_short = Replayed(short_run, nlohmann::json::object());
+  const auto merged_long = Replayed(long_run, nlohmann::json::object());
+  const auto full_short = Replayed(short_run, {{"merge_revisits", false}});
+  const auto full_long = Replayed(long_run, {{"merge_revisits", false}});
+  const auto graph_nodes = [](const Estimator& e) { return e.Statistics().at("graph_nodes").get<int>(); };
+  const auto graph_edges = [](const Estimator& e) { return e.Statistics().at("graph_edges").get<int>(); };
+  const int more_legs = 8;
+  // The full graph grows by a leg's nodes (about 17) per leg.
+  ASSERT_GT(graph_nodes(*full_long) - graph_nodes(*full_short), 10 * more_legs);
+  EXPECT_LE(graph_nodes(*merged_long), graph_nodes(*merged_short) + 2);
+  EXPECT_LT(graph_edges(*merged_long) - graph_edges(*merged_short), more_legs) << "less than an edge per leg";
+  EXPECT_EQ(FalseClosures(*merged_long, long_run), 0);
+  // Revisits fused into the map must not let it drift from pass to pass.
+  EXPECT_LT(WorstFrameError_m(*merged_long, long_run), WorstFrameError_m(*full_long, long_run) + 0.01);
+  EXPECT_LT(WorstFrameError_m(*merged_long, long_run), WorstFrameError_m(*merged_short, short_run) + 0.01);
 }
 
 TEST(CoreEstimator, WithoutContactsTheEstimateIsTheOdometry) {

@@ -186,7 +186,7 @@ class CoreEstimator : public Estimator {
     const internal::PoseGraph2d graph = FinalGraph();
     internal::VoxelMap map(voxel_size_m_);
     decided_.ForEach([&](const DecidedNode& d) {
-      const Se2 T_world_node = graph.pose(IndexOf(d.host_id)) * d.T_host_node;
+      const Se2 T_world_node = DecidedPose(graph, d.host_id, d.T_host_node);
       for (const Eigen::Vector3d& p : TipsAt(d.tips_first, d.tips_count)) map.Insert(T_world_node * p);
     });
     for (size_t k = decided_live_; k < nodes_.size(); ++k) {
@@ -207,7 +207,7 @@ class CoreEstimator : public Estimator {
         [&](internal::KeyframeCorrection* keyframe) {
           DecidedNode d;
           if (decided.Next(&d)) {
-            *keyframe = {d.first_frame, graph.pose(IndexOf(d.host_id)) * d.T_host_node * d.T_odom_node.inverse()};
+            *keyframe = {d.first_frame, DecidedPose(graph, d.host_id, d.T_host_node) * d.T_odom_node.inverse()};
             return true;
           }
           if (live == nodes_.size()) return false;
@@ -260,6 +260,11 @@ class CoreEstimator : public Estimator {
     }
   }
 
+  // A decided node's pose in 'graph': its host's, then its offset from the host.
+  Se2 DecidedPose(const internal::PoseGraph2d& graph, int64_t host_id, const Se2& T_host_node) const {
+    return graph.pose(IndexOf(host_id)) * T_host_node;
+  }
+
   // The live node with this id (nodes_ is in id order).
   int IndexOf(int64_t id) const {
     const auto it = std::lower_bound(nodes_.begin(), nodes_.end(), id,
@@ -298,7 +303,7 @@ class CoreEstimator : public Estimator {
       more = add(node.stamp_ns, node.T_previous_node.yaw_rad, graph_.pose(n).yaw_rad, node.T_odom_node.yaw_rad);
     }
     for (auto d = decided_headings_.rbegin(); more && d != decided_headings_.rend(); ++d) {
-      more = add(d->stamp_ns, d->previous_yaw_rad, (graph_.pose(IndexOf(d->host_id)) * d->T_host_node).yaw_rad,
+      more = add(d->stamp_ns, d->previous_yaw_rad, DecidedPose(graph_, d->host_id, d->T_host_node).yaw_rad,
                  d->odom_yaw_rad);
     }
     std::reverse(samples.begin(), samples.end());
@@ -477,7 +482,7 @@ class CoreEstimator : public Estimator {
 
   // The nearest map node driven the same way within merge_radius_m and
   // merge_max_yaw_rad of live node w, if merge_kept_passes earlier passes
-  // (told apart as in LoopCandidates) have one there; else -1.
+  // (told apart by NewPass) have one there; else -1.
   int CoveringNode(size_t w) const {
     const Node& node = nodes_[w];
     int best = -1;
@@ -493,10 +498,7 @@ class CoreEstimator : public Estimator {
       if (distance_m > options_.merge_radius_m || std::abs(T_candidate_node.yaw_rad) > options_.merge_max_yaw_rad) {
         continue;
       }
-      if (previous < 0 ||
-          candidate.travel_m - nodes_[static_cast<size_t>(previous)].travel_m > 2.0 * options_.loop_search_radius_m) {
-        ++passes;
-      }
+      if (previous < 0 || NewPass(previous, static_cast<int>(n))) ++passes;
       previous = static_cast<int>(n);
       if (distance_m < best_m) {
         best = static_cast<int>(n);
@@ -504,6 +506,14 @@ class CoreEstimator : public Estimator {
       }
     }
     return passes >= options_.merge_kept_passes ? best : -1;
+  }
+
+  // Whether node n, the next one near a place after node 'previous', is on
+  // another pass: more travel between them than a pass spends within the
+  // search radius.
+  bool NewPass(int previous, int n) const {
+    return nodes_[static_cast<size_t>(n)].travel_m - nodes_[static_cast<size_t>(previous)].travel_m >
+           2.0 * options_.loop_search_radius_m;
   }
 
   // The nearest node of each earlier pass within the search radius, most recent pass first.
@@ -522,10 +532,7 @@ class CoreEstimator : public Estimator {
       // Masts trail behind their pivots, so an edge driven over the other way
       // leaves its tips elsewhere: only passes in the same direction compare.
       if (options_.same_direction_only && nodes_[static_cast<size_t>(n)].reversing != a.reversing) continue;
-      const bool new_pass = previous >= 0 && nodes_[static_cast<size_t>(n)].travel_m -
-                                                     nodes_[static_cast<size_t>(previous)].travel_m >
-                                                 2.0 * options_.loop_search_radius_m;
-      if (new_pass) {
+      if (previous >= 0 && NewPass(previous, n)) {
         candidates.push_back(best);
         best = -1;
       }

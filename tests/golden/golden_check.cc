@@ -9,8 +9,12 @@
 // rewrites the goldens instead, and refuses when CI is set.
 // --prove-guards runs the case against perturbed goldens and fails unless each
 // of (a), (b) and (c) fails and the diff image marks the perturbed pixels.
+// --min-closures N and --min-merged N make the case fail unless the run
+// accepted at least N loop closures and merged at least N revisits: a golden
+// that guards loop closure must not pass by quietly falling back to odometry.
 //
 // golden_check CASE DATASET CONFIG ESTIMATOR GOLDEN_DIR OUT_DIR [--prove-guards]
+//              [--min-closures N] [--min-merged N]
 
 #include <cmath>
 #include <cstdio>
@@ -51,6 +55,12 @@ struct Actual {
   Image snapshot;
 };
 
+// What the run must have done for the case to guard its path at all.
+struct Requirements {
+  int min_closures = 0;
+  int min_merged = 0;
+};
+
 struct Golden {
   Trajectory trajectory;
   double est_rmse_m = 0.0;
@@ -80,7 +90,8 @@ Actual Regenerate(const std::string& dataset, const std::string& config, const s
                     {"loop_closures", result.json["loop_closures"]},
                     {"map_points", result.json["map_points"]},
                     {"dataset_sha256", result.json["dataset"]["sha256"]},
-                    {"estimator_parameters", result.json["estimator_parameters"]}};
+                    {"estimator_parameters", result.json["estimator_parameters"]},
+                    {"estimator_statistics", result.json["estimator_statistics"]}};
   SnapshotOptions snapshot;
   snapshot.width_px = kSnapshotWidthPx;
   snapshot.height_px = kSnapshotHeightPx;
@@ -115,6 +126,19 @@ struct Verdicts {
   ImageCompareResult image;
 };
 
+// Empty when the run accepted and merged enough; else what it fell short of.
+std::string CheckRequirements(const Actual& actual, const Requirements& required) {
+  const int closures = actual.metrics["loop_closures"].value("accepted", 0);
+  const int merged = actual.metrics["estimator_statistics"].value("nodes_merged", 0);
+  std::ostringstream what;
+  if (closures < required.min_closures) {
+    what << "the run accepted " << closures << " loop closures, the case needs at least " << required.min_closures;
+  } else if (merged < required.min_merged) {
+    what << "the run merged " << merged << " revisits, the case needs at least " << required.min_merged;
+  }
+  return what.str();
+}
+
 Verdicts Check(const Actual& actual, const Golden& golden) {
   Verdicts v;
   if (actual.trajectory.size() != golden.trajectory.size()) {
@@ -146,10 +170,12 @@ Verdicts Check(const Actual& actual, const Golden& golden) {
   return v;
 }
 
-int RunCase(const std::string& name, const Actual& actual, const Golden& golden, const std::string& out_dir) {
+int RunCase(const std::string& name, const Actual& actual, const Golden& golden, const Requirements& required,
+            const std::string& out_dir) {
   const Verdicts v = Check(actual, golden);
+  const std::string shortfall = CheckRequirements(actual, required);
   int failures = 0;
-  for (const std::string* failure : {&v.trajectory, &v.rmse, &v.snapshot}) {
+  for (const std::string* failure : {&v.trajectory, &v.rmse, &v.snapshot, &shortfall}) {
     if (failure->empty()) continue;
     std::fprintf(stderr, "golden %s: FAILED: %s\n", name.c_str(), failure->c_str());
     ++failures;
@@ -208,13 +234,27 @@ int ProveGuards(const std::string& name, const Actual& actual, const Golden& gol
 }
 
 int Main(int argc, char** argv) {
+  const char* usage = "usage: golden_check CASE DATASET CONFIG ESTIMATOR GOLDEN_DIR OUT_DIR [--prove-guards] "
+                      "[--min-closures N] [--min-merged N]\n";
   if (argc < 7) {
-    std::fprintf(stderr, "usage: golden_check CASE DATASET CONFIG ESTIMATOR GOLDEN_DIR OUT_DIR [--prove-guards]\n");
+    std::fprintf(stderr, "%s", usage);
     return 2;
   }
   const std::string name = argv[1], dataset = argv[2], config = argv[3], estimator = argv[4];
   const std::string golden_dir = argv[5], out_dir = argv[6];
-  const bool prove_guards = argc > 7 && std::string(argv[7]) == "--prove-guards";
+  bool prove_guards = false;
+  Requirements required;
+  for (int i = 7; i < argc; ++i) {
+    const std::string flag = argv[i];
+    if (flag == "--prove-guards") {
+      prove_guards = true;
+    } else if ((flag == "--min-closures" || flag == "--min-merged") && i + 1 < argc) {
+      (flag == "--min-closures" ? required.min_closures : required.min_merged) = std::stoi(argv[++i]);
+    } else {
+      std::fprintf(stderr, "golden_check: unknown argument '%s'\n%s", flag.c_str(), usage);
+      return 2;
+    }
+  }
   const char* update = std::getenv("WHISKERBENCH_UPDATE_GOLDEN");
   const bool updating = update != nullptr && std::string(update) == "1";
   if (updating && std::getenv("CI") != nullptr) {
@@ -231,7 +271,7 @@ int Main(int argc, char** argv) {
     return 0;
   }
   const Golden golden = LoadGolden(golden_dir);
-  return prove_guards ? ProveGuards(name, actual, golden, out_dir) : RunCase(name, actual, golden, out_dir);
+  return prove_guards ? ProveGuards(name, actual, golden, out_dir) : RunCase(name, actual, golden, required, out_dir);
 }
 
 }  // namespace

@@ -40,19 +40,25 @@ find_package(OpenSSL REQUIRED)  # SHA-256 of datasets for provenance and the det
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/cmake/version.h.in
                ${CMAKE_CURRENT_BINARY_DIR}/generated/whiskerbench/version.h)
 
-# The folders are the architecture: each one library, each depending only on folders below it.
-#   physics <- whisker_model <- robot_model <- replay
-#                                      slam <- replay
-#                                    golden <- replay
-# slam/ sees frames (odometry, IMU, whisker tips), never the simulator.
-# golden/ (renderer, snapshots, PNG, image comparison) stands alone on Eigen, OSMesa, libpng.
-add_subdirectory(physics)
+# The folders are the architecture (docs/architecture.md): each one library,
+# each depending only on folders below it.
+#   common <- whisker_model <- robot_model <- io <- replay <- study <- apps
+#   common <- slam <- replay;   golden <- replay;   physics, io <- simulator <- study
+# Bullet stays in physics/ and simulator/: cmake/layering.cmake refuses it
+# anywhere on the estimation side.
+include(cmake/layering.cmake)
+add_subdirectory(common)
 add_subdirectory(whisker_model)
 add_subdirectory(robot_model)
+add_subdirectory(io)
+add_subdirectory(physics)
+add_subdirectory(simulator)
 add_subdirectory(slam)
 add_subdirectory(golden)
 add_subdirectory(replay)
+add_subdirectory(study)
 add_subdirectory(apps)
+wb_check_layering()
 
 if(WB_BUILD_TESTS)
   enable_testing()

@@ -1,11 +1,10 @@
 add_executable(whiskerbench
   whiskerbench.cc
   calibrate_command.cc
-  dataset_cache.cc
   json_argument.cc
   render_command.cc
   replay_command.cc
   simulate_command.cc
   study_command.cc
 )
-target_link_libraries(whiskerbench PRIVATE wb_robot_model wb_replay CLI11::CLI11)
+target_link_libraries(whiskerbench PRIVATE wb_study wb_simulator wb_replay CLI11::CLI11)

@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "apps/commands.h"
-#include "replay/place_calibration.h"
+#include "study/place_calibration.h"
 
 namespace wb {
 

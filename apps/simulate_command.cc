@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "apps/commands.h"
-#include "apps/simulation_dataset.h"
-#include "robot_model/calibration_places.h"
-#include "replay/file_util.h"
+#include "simulator/simulation_dataset.h"
+#include "simulator/calibration_places.h"
+#include "common/file_util.h"
 #include "whiskerbench/version.h"
 
 namespace wb {

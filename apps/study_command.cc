@@ -4,10 +4,10 @@
 #include <memory>
 
 #include "apps/commands.h"
-#include "apps/dataset_cache.h"
+#include "study/dataset_cache.h"
 #include "apps/json_argument.h"
-#include "replay/calibration_study.h"
-#include "replay/study.h"
+#include "study/calibration_study.h"
+#include "study/study.h"
 #include "robot_model/whisker_configurations.h"
 
 namespace wb {
@@ -34,7 +34,7 @@ std::map<DatasetKey, std::string> RecordDatasets(const std::vector<DatasetKey>& 
   return EnsureDatasets(keys, cache);
 }
 
-// `--phase calibration`: replay/calibration_study.h.
+// `--phase calibration`: study/calibration_study.h.
 void RunCalibrationStudyCommand(StudyArgs& args) {
   const StudyOptions& given = args.options;
   CalibrationStudyOptions options;

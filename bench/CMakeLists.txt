@@ -1,2 +1,2 @@
 add_executable(simulation_bench simulation_bench.cc)
-target_link_libraries(simulation_bench PRIVATE wb_robot_model benchmark::benchmark)
+target_link_libraries(simulation_bench PRIVATE wb_simulator benchmark::benchmark)

@@ -5,7 +5,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "robot_model/simulation.h"
+#include "simulator/simulation.h"
 
 namespace {
 

@@ -19,6 +19,7 @@ target_include_directories(wb_golden PUBLIC ${PROJECT_SOURCE_DIR})
 # libOSMesa only, never also libGL: libOSMesa exports the whole GL API, and with
 # libGL linked the calls bind to glvnd and go nowhere (evaluation.md 11.1).
 target_link_libraries(wb_golden PUBLIC Eigen3::Eigen PRIVATE PkgConfig::OSMESA PNG::PNG)
+wb_forbid_bullet(wb_golden)
 
 # Renders a synthetic scene: wb_snapshot_demo [output directory, default /tmp].
 add_executable(wb_snapshot_demo snapshot_demo.cc)

@@ -7,7 +7,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "physics/random.h"
+#include "common/random.h"
 #include "physics/world.h"
 
 namespace wb {

@@ -30,7 +30,7 @@ enum CollisionGroup : int {
 struct WorldOptions {
   // 1 kHz keeps the whisker springs below Bullet's silent stiffness clamp
   // (omega_n * dt <= 0.25, physics.md section 7.2) with the mast inertia chosen in
-  // whisker_model/whisker_mast.h.
+  // simulator/whisker_mast.h.
   double dt_s = 1e-3;
   // PGS iterations; 10 is Bullet's default, enough for one chassis and 64 masts
   // (physics.md section 7.3 suggests 10-20).
@@ -77,7 +77,7 @@ class World {
   void AddConstraint(std::unique_ptr<btTypedConstraint> constraint, bool disable_collisions_between_linked);
 
   // Called after collision detection and before the solver in every step; the
-  // place to rewrite contact points (screw traction, robot_model/rm3_robot.cc).
+  // place to rewrite contact points (screw traction, simulator/rm3_robot.cc).
   using PreSolveHook = std::function<void(btDiscreteDynamicsWorld&, double dt_s)>;
   void AddPreSolveHook(PreSolveHook hook);
 

@@ -23,7 +23,7 @@
 #include <functional>
 #include <vector>
 
-#include "replay/trajectory.h"
+#include "io/trajectory.h"
 
 namespace wb {
 

@@ -20,7 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "replay/dataset_reader.h"
+#include "io/dataset_reader.h"
 #include "replay/metrics.h"
 #include "robot_model/tracks.h"
 #include "slam/estimator.h"
@@ -84,11 +84,5 @@ TrackOptions TrackOptionsOfDataset(const DatasetHeader& header);
 // axis mapped linearly from [-linear range, +linear range] to [0, 1].
 NormalisedReading NormaliseReading(int whisker, const std::array<int16_t, 3>& reading_lsb,
                                    const HallSensorOptions& hall);
-
-// Binary PCD v0.7, FIELDS x y z (float32), unorganised (formats.md section 6).
-std::string EncodePcd(const std::vector<Eigen::Vector3d>& points_m);
-// The inverse, for exactly that layout (what the bench writes). Throws
-// std::runtime_error naming `source` and the byte offset of what is wrong.
-std::vector<Eigen::Vector3d> DecodePcd(const std::string& bytes, const std::string& source);
 
 }  // namespace wb

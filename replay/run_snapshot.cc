@@ -7,9 +7,9 @@
 #include <nlohmann/json.hpp>
 
 #include "golden/png_io.h"
-#include "replay/file_util.h"
-#include "replay/replay_run.h"
-#include "replay/trajectory.h"
+#include "common/file_util.h"
+#include "io/pcd.h"
+#include "io/trajectory.h"
 
 namespace wb {
 

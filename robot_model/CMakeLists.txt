@@ -1,11 +1,12 @@
+# The RM3 as the estimation side knows it, Bullet-free: kinematics, the tracks
+# and the follower, the odometry and IMU noise model, the sensor frame record,
+# the whisker configurations.
 add_library(wb_robot_model
-  calibration_places.cc
   kinematics.cc
   odometry.cc
   path_follower.cc
-  rm3_robot.cc
-  simulation.cc
   tracks.cc
   whisker_configurations.cc
 )
-target_link_libraries(wb_robot_model PUBLIC wb_whisker_model nlohmann_json::nlohmann_json)
+target_link_libraries(wb_robot_model PUBLIC wb_whisker_model wb_common nlohmann_json::nlohmann_json)
+wb_forbid_bullet(wb_robot_model)

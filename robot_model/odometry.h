@@ -19,7 +19,7 @@
 #include <array>
 #include <cstdint>
 
-#include "physics/random.h"
+#include "common/random.h"
 #include "robot_model/kinematics.h"
 #include "robot_model/sim_frame.h"
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "physics/random.h"
+#include "common/random.h"
 
 namespace wb {
 

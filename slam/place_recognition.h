@@ -161,7 +161,7 @@ SpinThreshold ThresholdFromScores(const std::vector<double>& min_score, int nove
                                   int familiar_begin, int familiar_end);
 
 // Everything CalibrateFromSpins computed, per template index j (input order)
-// so a caller can plot it (paper Figs 4 and 12; replay/place_calibration.h writes it).
+// so a caller can plot it (paper Figs 4 and 12; study/place_calibration.h writes it).
 struct SpinCalibration {
   // D(j): the minimum difference score of template j against every earlier
   // template but the most recent min_gap (eq. 2's d(b)); +infinity for the first min_gap + 1.

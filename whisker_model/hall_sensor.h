@@ -15,7 +15,7 @@
 #include <cstdint>
 #include <string>
 
-#include "physics/random.h"
+#include "common/random.h"
 #include "whisker_model/magnet_field.h"
 
 namespace wb {

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "physics/random.h"
+#include "common/random.h"
 
 namespace wb {
 

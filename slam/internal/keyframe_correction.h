@@ -4,7 +4,7 @@
 #include <functional>
 #include <vector>
 
-#include "slam/record_spool.h"
+#include "common/record_spool.h"
 #include "slam/se2.h"
 
 namespace wb {

@@ -2,8 +2,8 @@
 # Always: each target replays its committed corpus under ctest (any compiler).
 # With -DWB_FUZZ=ON (clang): libFuzzer binaries <target>_fuzzer as well.
 set(dataset_libs wb_replay)
-set(tum_libs wb_replay)
-set(pcd_libs wb_replay)
+set(tum_libs wb_io)
+set(pcd_libs wb_io)
 set(png_libs wb_golden)
 set(options_libs wb_slam wb_robot_model)
 foreach(target dataset tum pcd png options)

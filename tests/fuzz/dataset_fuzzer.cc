@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <stdexcept>
 
-#include "replay/dataset_reader.h"
+#include "io/dataset_reader.h"
 #include "tests/fuzz/fuzz_input_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

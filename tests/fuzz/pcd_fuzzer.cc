@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "replay/replay_run.h"
+#include "io/pcd.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {

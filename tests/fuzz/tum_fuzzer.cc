@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <stdexcept>
 
-#include "replay/trajectory.h"
+#include "io/trajectory.h"
 #include "tests/fuzz/fuzz_input_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

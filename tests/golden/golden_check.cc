@@ -29,10 +29,10 @@
 #include "golden/image_compare.h"
 #include "golden/png_io.h"
 #include "golden/renderer.h"
-#include "replay/file_util.h"
+#include "common/file_util.h"
 #include "replay/replay_run.h"
 #include "replay/run_snapshot.h"
-#include "replay/trajectory.h"
+#include "io/trajectory.h"
 
 namespace wb {
 namespace {

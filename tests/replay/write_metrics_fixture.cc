@@ -22,7 +22,7 @@
 #include <string>
 
 #include "replay/metrics.h"
-#include "replay/trajectory.h"
+#include "io/trajectory.h"
 
 namespace {
 

@@ -5,7 +5,6 @@ wb_add_test_program(slam_tests
     heading_drift_test.cc
     place_recognition_test.cc
     pose_graph_test.cc
-    record_spool_test.cc
     registration_test.cc
   LIBS wb_slam
 )

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <set>
 
-#include "physics/random.h"
+#include "common/random.h"
 
 namespace wb {
 namespace {

@@ -26,7 +26,7 @@ HallSensorOptions FastReadout() {
   return options;
 }
 
-// The unit's sensor as the simulator builds it for a run (robot_model/simulation.cc).
+// The unit's sensor as the simulator builds it for a run (simulator/simulation.cc).
 HallSensor RunSensor(int whisker, const HallSensorOptions& options) {
   return HallSensor(kGeometry, DrawHallUnitVariation(kSeed, whisker, options), options, kSeed, whisker);
 }

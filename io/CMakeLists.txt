@@ -1,0 +1,16 @@
+# File formats: CDR, ROS 2 messages, MCAP reader and writer, the dataset reader
+# and writer, TUM trajectories, PCD maps. No Bullet, no SLAM.
+find_package(ZLIB REQUIRED)  # CRC-32 of MCAP chunks and data section
+add_library(wb_io
+  cdr.cc
+  dataset_reader.cc
+  dataset_writer.cc
+  mcap_reader.cc
+  mcap_writer.cc
+  pcd.cc
+  ros_messages.cc
+  trajectory.cc
+)
+target_link_libraries(wb_io PUBLIC wb_robot_model wb_whisker_model wb_common Eigen3::Eigen ZLIB::ZLIB
+                      nlohmann_json::nlohmann_json)
+wb_forbid_bullet(wb_io)

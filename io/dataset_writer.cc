@@ -1,0 +1,294 @@
+#include "io/dataset_writer.h"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "io/internal/dataset_format.h"
+#include "io/ros_messages.h"
+
+namespace wb {
+namespace {
+
+using dataset_format::kReservedMetadataKeys;
+using dataset_format::WhiskerFrameId;
+
+
+// QoS as rosbag2 stores it (formats.md 9): "" = default; /tf_static is
+// latched (durability 1 = transient_local) so late subscribers get it.
+constexpr const char* kTransientLocalQos =
+    "- history: 3\n  depth: 0\n  reliability: 1\n  durability: 1\n  deadline:\n    sec: 0\n"
+    "    nsec: 0\n  lifespan:\n    sec: 0\n    nsec: 0\n  liveliness: 1\n"
+    "  liveliness_lease_duration:\n    sec: 0\n    nsec: 0\n"
+    "  avoid_ros_namespace_conventions: false";
+
+// RM3 covariances (shared/reference/physics.md 11.1, messages_preparer_for_filtering.py):
+// kinematic velocity estimate and BNO080 gyro / accelerometer.
+constexpr double kOdomVxVariance = 0.025;  // (m/s)^2
+constexpr double kOdomVyVariance = 0.005;  // (m/s)^2
+constexpr double kOdomWzVariance = 0.05;   // (rad/s)^2
+constexpr double kGyroVariance = 0.0027;   // (rad/s)^2
+constexpr double kAccelVariance = 0.09;    // (m/s^2)^2
+// Variance for the dimensions planar odometry does not observe (z, roll,
+// pitch): large, as ROS planar odometry drivers do, so filters ignore them.
+constexpr double kNotObservedVariance = 1e6;
+
+// Shortest round-trip decimal text of a number, the same on every run.
+std::string NumberText(double value) { return nlohmann::json(value).dump(); }
+
+ros::Vector3 ToVector3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+ros::Point ToPoint(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
+
+ros::Quaternion ToQuaternion(const Eigen::Matrix3d& R) {
+  Eigen::Quaterniond q(R);
+  q.normalize();
+  // q and -q are the same rotation; pick w >= 0 so equal poses print equally.
+  if (q.w() < 0) q.coeffs() = -q.coeffs();
+  return {q.x(), q.y(), q.z(), q.w()};
+}
+
+ros::Pose ToPose(const Eigen::Isometry3d& T) {
+  return {ToPoint(T.translation()), ToQuaternion(T.linear())};
+}
+
+ros::TransformStamped ToTransformStamped(const ros::Header& header, const std::string& child,
+                                         const Eigen::Isometry3d& T_parent_child) {
+  ros::TransformStamped t;
+  t.header = header;
+  t.child_frame_id = child;
+  t.transform.translation = ToVector3(T_parent_child.translation());
+  t.transform.rotation = ToQuaternion(T_parent_child.linear());
+  return t;
+}
+
+// 6x6 row-major covariance with the given diagonal.
+std::array<double, 36> DiagonalCovariance6(const std::array<double, 6>& diagonal) {
+  std::array<double, 36> covariance{};
+  for (int i = 0; i < 6; ++i) covariance[i * 7] = diagonal[i];
+  return covariance;
+}
+
+std::array<double, 9> DiagonalCovariance3(double variance) {
+  std::array<double, 9> covariance{};
+  covariance[0] = covariance[4] = covariance[8] = variance;
+  return covariance;
+}
+
+std::string WhiskerLayoutJson(const std::array<WhiskerMount, kNumWhiskers>& mounts) {
+  // nlohmann::json objects keep keys sorted, so the text is deterministic.
+  nlohmann::json whiskers = nlohmann::json::array();
+  for (int i = 0; i < kNumWhiskers; ++i) {
+    const Eigen::Isometry3d& T = mounts[i].T_robot_whisker;
+    const ros::Quaternion q = ToQuaternion(T.linear());
+    whiskers.push_back(
+        {{"index", i},
+         {"array", ArrayOf(i)},
+         {"column", ColumnOf(i)},
+         {"frame_id", WhiskerFrameId(i)},
+         {"translation_m", {T.translation().x(), T.translation().y(), T.translation().z()}},
+         {"rotation_xyzw", {q.x, q.y, q.z, q.w}},
+         {"mast_length_m", mounts[i].mast_length_m}});
+  }
+  return nlohmann::json{{"parent_frame_id", "base_link"}, {"whiskers", whiskers}}.dump();
+}
+
+}  // namespace
+
+DatasetWriter::DatasetWriter(const std::string& final_path, const DatasetInfo& info)
+    : final_path_(final_path),
+      // The pid keeps concurrent runs writing the same dataset apart; only
+      // the name differs between runs, never the content.
+      temp_path_(final_path + ".partial-" + std::to_string(::getpid())),
+      info_(info) {
+  if (info_.library.empty()) {
+    throw std::runtime_error(
+        "DatasetWriter: DatasetInfo::library is empty; expected the writer's "
+        "name and version, e.g. \"whiskerbench 0.1.0\"");
+  }
+  for (const char* key : kReservedMetadataKeys) {
+    if (info_.metadata.count(key) != 0) {
+      throw std::runtime_error(std::string("DatasetWriter: DatasetInfo::metadata key '") + key +
+                               "' is reserved for the writer (docs/dataset.md)");
+    }
+  }
+
+  file_.open(temp_path_, std::ios::binary | std::ios::trunc);
+  if (!file_) {
+    throw std::runtime_error("DatasetWriter: cannot create '" + temp_path_ +
+                             "' (temporary file for '" + final_path_ +
+                             "'): " + std::strerror(errno));
+  }
+  try {
+    mcap_ = std::make_unique<McapWriter>(file_, McapWriterOptions{"ros2", info_.library});
+    channels_.ground_truth_odom = AddTopic("/ground_truth/odom", ros::Odometry::kTypeName, "");
+    channels_.odom = AddTopic("/odom", ros::Odometry::kTypeName, "");
+    channels_.imu = AddTopic("/imu", ros::Imu::kTypeName, "");
+    channels_.screw_joint_states = AddTopic("/screws/joint_states", ros::JointState::kTypeName, "");
+    channels_.screw_command = AddTopic("/screws/command", ros::JointState::kTypeName, "");
+    channels_.tf = AddTopic("/tf", ros::TFMessage::kTypeName, "");
+    channels_.tf_static = AddTopic("/tf_static", ros::TFMessage::kTypeName, kTransientLocalQos);
+    channels_.hall = AddTopic("/whiskers/hall", ros::HallReadings::kTypeName, "");
+    channels_.truth = AddTopic("/whiskers/truth", ros::WhiskerTruth::kTypeName, "");
+    WriteMetadata();
+  } catch (...) {
+    file_.close();
+    std::remove(temp_path_.c_str());
+    throw;
+  }
+}
+
+DatasetWriter::~DatasetWriter() {
+  if (closed_) return;
+  // Interrupted run: drop the partial file, leave the final path alone.
+  file_.close();
+  std::remove(temp_path_.c_str());
+}
+
+uint16_t DatasetWriter::AddTopic(const std::string& topic, std::string_view type_name,
+                                 const std::string& qos) {
+  auto it = schema_ids_.find(type_name);
+  if (it == schema_ids_.end()) {
+    const uint16_t id = mcap_->AddSchema(type_name, "ros2msg", ros::Ros2MsgSchema(type_name));
+    it = schema_ids_.emplace(std::string(type_name), id).first;
+  }
+  return mcap_->AddChannel(it->second, topic, "cdr", {{"offered_qos_profiles", qos}});
+}
+
+void DatasetWriter::WriteMetadata() {
+  std::map<std::string, std::string> entries = info_.metadata;
+  entries["format_version"] = std::to_string(dataset_format::kVersion);
+  entries["seed"] = std::to_string(info_.seed);
+  entries["track"] = info_.track;
+  entries["loops"] = std::to_string(info_.loops);
+  entries["sensor_rate_hz"] = NumberText(info_.sensor_rate_hz);
+  entries["library"] = info_.library;
+  entries["hall_lsb_mT"] = NumberText(info_.hall_lsb_mT);
+  entries["whisker_layout"] = WhiskerLayoutJson(info_.mounts);
+  mcap_->AddMetadata("whiskerbench", entries);
+}
+
+template <typename Msg>
+void DatasetWriter::Publish(uint16_t channel_id, int64_t stamp_ns, const Msg& msg) {
+  // log_time = publish_time = header stamp (docs/dataset.md).
+  const auto time_ns = static_cast<uint64_t>(stamp_ns);
+  mcap_->Write(channel_id, next_sequence_[channel_id]++, time_ns, time_ns,
+               ros::SerializeMessage(msg));
+}
+
+void DatasetWriter::WriteStaticTransforms(int64_t stamp_ns) {
+  ros::TFMessage tf_static;
+  const ros::Header header{ros::TimeFromNanoseconds(stamp_ns), "base_link"};
+  for (int i = 0; i < kNumWhiskers; ++i) {
+    tf_static.transforms.push_back(
+        ToTransformStamped(header, WhiskerFrameId(i), info_.mounts[i].T_robot_whisker));
+  }
+  Publish(channels_.tf_static, stamp_ns, tf_static);
+}
+
+void DatasetWriter::Write(const SimFrame& frame) {
+  if (closed_)
+    throw std::runtime_error("DatasetWriter::Write: '" + final_path_ + "' is already closed");
+  if (frame.stamp_ns < 0 || (last_stamp_ns_ && frame.stamp_ns < *last_stamp_ns_)) {
+    throw std::runtime_error("DatasetWriter::Write: frame stamp " + std::to_string(frame.stamp_ns) +
+                             " ns; expected >= 0 and >= the previous stamp " +
+                             std::to_string(last_stamp_ns_.value_or(0)) + " ns");
+  }
+  const int64_t t = frame.stamp_ns;
+  const ros::Time stamp = ros::TimeFromNanoseconds(t);
+  if (!last_stamp_ns_) WriteStaticTransforms(t);
+  last_stamp_ns_ = t;
+
+  // Ground truth: exact, so all covariances are 0.
+  ros::Odometry truth;
+  truth.header = {stamp, "world"};
+  truth.child_frame_id = "base_link_gt";
+  truth.pose.pose = ToPose(frame.T_world_robot);
+  truth.twist.twist = {ToVector3(frame.v_robot_mps), ToVector3(frame.w_robot_radps)};
+  Publish(channels_.ground_truth_odom, t, truth);
+
+  // Odometry: pose covariance is not modelled (0) except the unobserved
+  // z/roll/pitch; twist has the RM3 kinematic variances (physics.md 11.1).
+  ros::Odometry odom;
+  odom.header = {stamp, "odom"};
+  odom.child_frame_id = "base_link";
+  odom.pose.pose = ToPose(frame.T_odom_robot);
+  odom.pose.covariance = DiagonalCovariance6(
+      {0, 0, kNotObservedVariance, kNotObservedVariance, kNotObservedVariance, 0});
+  odom.twist.twist = {ToVector3(frame.odom_v_robot_mps), ToVector3(frame.odom_w_robot_radps)};
+  odom.twist.covariance =
+      DiagonalCovariance6({kOdomVxVariance, kOdomVyVariance, kNotObservedVariance,
+                           kNotObservedVariance, kNotObservedVariance, kOdomWzVariance});
+  Publish(channels_.odom, t, odom);
+
+  // IMU: no orientation estimate, marked by covariance[0] = -1 (REP-145).
+  ros::Imu imu;
+  imu.header = {stamp, "base_link"};
+  imu.orientation_covariance[0] = -1;
+  imu.angular_velocity = ToVector3(frame.gyro_radps);
+  imu.angular_velocity_covariance = DiagonalCovariance3(kGyroVariance);
+  imu.linear_acceleration = ToVector3(frame.accel_mps2);
+  imu.linear_acceleration_covariance = DiagonalCovariance3(kAccelVariance);
+  Publish(channels_.imu, t, imu);
+
+  ros::JointState screws;
+  screws.header = {stamp, ""};  // joint states carry no frame
+  screws.name.assign(kScrewNames.begin(), kScrewNames.end());
+  screws.position.assign(frame.screw_angle_rad.begin(), frame.screw_angle_rad.end());
+  screws.velocity.assign(frame.screw_meas_radps.begin(), frame.screw_meas_radps.end());
+  Publish(channels_.screw_joint_states, t, screws);
+
+  ros::JointState command;
+  command.header = {stamp, ""};
+  command.name = screws.name;
+  command.velocity.assign(frame.screw_cmd_radps.begin(), frame.screw_cmd_radps.end());
+  Publish(channels_.screw_command, t, command);
+
+  // Two separate trees: odom -> base_link (what the robot believes) and
+  // world -> base_link_gt (truth); SLAM later adds map -> odom.
+  ros::TFMessage tf;
+  tf.transforms.push_back(ToTransformStamped({stamp, "odom"}, "base_link", frame.T_odom_robot));
+  tf.transforms.push_back(
+      ToTransformStamped({stamp, "world"}, "base_link_gt", frame.T_world_robot));
+  Publish(channels_.tf, t, tf);
+
+  ros::HallReadings hall;
+  hall.header = {stamp, "base_link"};  // each reading is in its own whisker_NN sensor frame
+  hall.lsb_mt = info_.hall_lsb_mT;
+  ros::WhiskerTruth whiskers;
+  whiskers.header = {stamp, "base_link"};
+  for (int i = 0; i < kNumWhiskers; ++i) {
+    hall.bx_lsb.push_back(frame.hall_lsb[i][0]);
+    hall.by_lsb.push_back(frame.hall_lsb[i][1]);
+    hall.bz_lsb.push_back(frame.hall_lsb[i][2]);
+    whiskers.tip_robot.push_back(ToPoint(frame.tip_robot_m[i]));
+    whiskers.deflection_x_rad.push_back(static_cast<float>(frame.deflection_rad[i].x()));
+    whiskers.deflection_y_rad.push_back(static_cast<float>(frame.deflection_rad[i].y()));
+    whiskers.in_contact.push_back(frame.in_contact[i]);
+  }
+  Publish(channels_.hall, t, hall);
+  Publish(channels_.truth, t, whiskers);
+}
+
+void DatasetWriter::Close() {
+  if (closed_)
+    throw std::runtime_error("DatasetWriter::Close: '" + final_path_ + "' is already closed");
+  mcap_->Finish();
+  file_.close();
+  if (file_.fail()) {
+    throw std::runtime_error("DatasetWriter::Close: writing '" + temp_path_ +
+                             "' failed: " + std::strerror(errno));
+  }
+  // rename() replaces the final path atomically (POSIX), so readers see
+  // either the old file or the complete new one.
+  if (std::rename(temp_path_.c_str(), final_path_.c_str()) != 0) {
+    throw std::runtime_error("DatasetWriter::Close: cannot rename '" + temp_path_ + "' to '" +
+                             final_path_ + "': " + std::strerror(errno));
+  }
+  closed_ = true;
+}
+
+}  // namespace wb

@@ -1,0 +1,66 @@
+#pragma once
+
+// One simulated run: a fresh Bullet world with the arena and the RM3, the
+// follower driving a track, and every sensor sampled at the sensor rate.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "physics/arena.h"
+#include "physics/world.h"
+#include "robot_model/odometry.h"
+#include "robot_model/path_follower.h"
+#include "simulator/rm3_robot.h"
+#include "robot_model/tracks.h"
+#include "whisker_model/hall_sensor.h"
+#include "whisker_model/sensor_faults.h"
+
+namespace wb {
+
+struct SimulationOptions {
+  uint64_t seed = 7;  // master seed: every noise stream, unit spread, floor and random track
+  TrackOptions track;
+  // Sensor frames per second. 100 Hz by default; the real RM3 driver publishes
+  // whiskers at 20 Hz (whisker.md section 1.1). Must divide the physics rate.
+  double sensor_rate_hz = 100.0;
+  WorldOptions world;
+  ArenaLayout arena = ThesisArenaLayout();
+  Rm3Options robot;
+  FollowerOptions follower;
+  OdometryNoiseOptions odometry;
+  HallUnitGeometry hall_geometry;
+  HallSensorOptions hall;
+  // Broken and stuck masts (mechanical kinds of sensor_faults.h only), each
+  // from its start time on; recorded in the dataset's parameters.
+  SensorFaultPlan mast_faults;
+  // Stop after this much simulated time (0 = run the whole track); for smoke
+  // tests and quick looks.
+  double max_duration_s = 0.0;
+};
+
+struct SimulationStats {
+  int64_t frames = 0;
+  int64_t physics_ticks = 0;
+  double simulated_s = 0.0;
+  double max_track_error_m = 0.0;  // ground truth vs the reference track
+  double mean_active_whiskers = 0.0;
+  // Odometry RMSE against ground truth (thesis eq. 1: planar position error over
+  // every frame of the path so far), at the end of each loop.
+  std::vector<double> odom_rmse_at_loop_end_m;
+};
+
+// Checks option ranges; throws std::invalid_argument naming the bad value.
+void ValidateSimulationOptions(const SimulationOptions& options);
+
+// Runs the whole track. `on_frame` receives every sensor frame in order;
+// `on_progress` (optional) the fraction done, about once per simulated second.
+SimulationStats Simulate(const SimulationOptions& options, const std::function<void(const SimFrame&)>& on_frame,
+                         const std::function<void(double)>& on_progress = {});
+
+// The parameters of a run, for a dataset's provenance.
+nlohmann::json SimulationOptionsToJson(const SimulationOptions& options);
+
+}  // namespace wb

@@ -1,0 +1,15 @@
+# The experiments: the thesis protocol planned, recorded (simulation in child
+# processes, recordings cached), replayed, ranked and reported beside the
+# thesis's own tables; the place calibration and its study.
+# The thesis's result tables, embedded so that reports need no file beside the program.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/thesis_results.json)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/data/thesis_results.json WB_THESIS_RESULTS_JSON)
+configure_file(thesis_reference.cc.in ${CMAKE_CURRENT_BINARY_DIR}/thesis_reference.cc @ONLY)
+add_library(wb_study
+  calibration_study.cc
+  dataset_cache.cc
+  place_calibration.cc
+  study.cc
+  ${CMAKE_CURRENT_BINARY_DIR}/thesis_reference.cc
+)
+target_link_libraries(wb_study PUBLIC wb_replay wb_simulator wb_io wb_golden nlohmann_json::nlohmann_json)

@@ -1,0 +1,213 @@
+// Replay end to end on a real simulated dataset: the harness's scores must
+// agree with what the simulator measured itself, the inverse model must put
+// the tips where the simulator had them, and the outputs must be readable.
+
+#include "replay/replay_run.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include "simulator/simulation_dataset.h"
+#include "io/trajectory.h"
+#include "simulator/simulation.h"
+#include "robot_model/tracks.h"
+
+namespace wb {
+namespace {
+
+struct SimulatedDataset {
+  std::string path;
+  SimulationStats stats;
+};
+
+// The first 40 s of the line track: past two boxes, the wall and a reversal.
+const SimulatedDataset& LineDataset() {
+  static const SimulatedDataset dataset = [] {
+    SimulatedDataset d;
+    d.path = ::testing::TempDir() + "/replay_line.mcap";
+    SimulationOptions options;
+    options.track.name = "line";
+    options.max_duration_s = 40.0;
+    DatasetWriter writer(d.path, MakeDatasetInfo(options, "whiskerbench test"));
+    d.stats = Simulate(options, [&](const SimFrame& frame) { writer.Write(frame); });
+    writer.Close();
+    return d;
+  }();
+  return dataset;
+}
+
+std::string ReadAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+TEST(Replay, OdometryScoresAgreeWithTheSimulatorsOwnMeasurement) {
+  const SimulatedDataset& d = LineDataset();
+  const std::string out = ::testing::TempDir() + "/replay_run_s2";
+  ReplayOptions options;
+  const ReplayResult result = RunReplay(d.path, options, out);
+  ASSERT_EQ(result.odometry_per_loop.size(), 1u);  // 40 s is inside the first loop
+  EXPECT_NEAR(result.odometry_per_loop.back().up_to_loop_end.rmse_m, d.stats.odom_rmse_at_loop_end_m.back(), 1e-9);
+  // The odometry estimator returns odometry: no improvement, by definition.
+  EXPECT_DOUBLE_EQ(result.json["difference_pct"].get<double>(), 0.0);
+  EXPECT_EQ(ReadTum(out + "/estimate.tum").size(), ReadTum(out + "/groundtruth.tum").size());
+}
+
+TEST(Replay, InverseModelPutsContactTipsWithinTwoMillimetresOfTheTruth) {
+  const ReplayResult result = RunReplay(LineDataset().path, ReplayOptions{}, ::testing::TempDir() + "/replay_tips");
+  ASSERT_GT(result.tip_error.count, 100u);
+  EXPECT_LT(result.tip_error.median_m, 0.002);
+}
+
+TEST(Replay, MapIsABinaryPcdThatHoldsEveryPoint) {
+  const std::string out = ::testing::TempDir() + "/replay_map";
+  const ReplayResult result = RunReplay(LineDataset().path, ReplayOptions{}, out);
+  ASSERT_GT(result.map_points, 10u);
+  const std::string pcd = ReadAll(out + "/map.pcd");
+  const std::string points_line = "POINTS " + std::to_string(result.map_points) + "\nDATA binary\n";
+  const size_t data_start = pcd.find(points_line);
+  ASSERT_NE(data_start, std::string::npos);
+  EXPECT_EQ(pcd.size(), data_start + points_line.size() + 12 * result.map_points);
+}
+
+TEST(Replay, FewerWhiskersSeeFewerContacts) {
+  const ReplayResult s2 = RunReplay(LineDataset().path, ReplayOptions{}, ::testing::TempDir() + "/replay_s2");
+  ReplayOptions n6;
+  n6.configuration = "N6";  // 8 whiskers
+  const ReplayResult few = RunReplay(LineDataset().path, n6, ::testing::TempDir() + "/replay_n6");
+  EXPECT_LT(few.tip_error.count, s2.tip_error.count);
+  EXPECT_EQ(few.json["enabled_whiskers"].get<int>(), 8);
+}
+
+TEST(Replay, SplitsARandomTrackIntoTheLoopsTheSimulationDrove) {
+  // The random track's layout has its own seed, not the dataset's noise seed:
+  // the replay must rebuild the very track the simulation drove, or its loop
+  // ends (and every per-loop error) fall elsewhere.
+  SimulationOptions options;
+  options.seed = 3;
+  options.track.name = "random";
+  options.track.loops = 2;
+  options.track.seed = 2;
+  options.max_duration_s = MakeTrack(options.track).loop_start_s()[1] + 10.0;  // into the second element
+  const std::string path = ::testing::TempDir() + "/replay_random.mcap";
+  DatasetWriter writer(path, MakeDatasetInfo(options, "whiskerbench test"));
+  const SimulationStats stats = Simulate(options, [&](const SimFrame& frame) { writer.Write(frame); });
+  writer.Close();
+  const ReplayResult result = RunReplay(path, ReplayOptions{}, ::testing::TempDir() + "/replay_random");
+  ASSERT_EQ(result.odometry_per_loop.size(), 2u);
+  ASSERT_EQ(stats.odom_rmse_at_loop_end_m.size(), 2u);
+  for (size_t k = 0; k < 2; ++k) {
+    EXPECT_NEAR(result.odometry_per_loop[k].up_to_loop_end.rmse_m, stats.odom_rmse_at_loop_end_m[k], 1e-9) << k;
+  }
+}
+
+TEST(Replay, UnknownConfigurationAndEstimatorAreRejected) {
+  ReplayOptions options;
+  options.configuration = "N9";
+  EXPECT_THROW(RunReplay(LineDataset().path, options, ::testing::TempDir() + "/replay_bad"), std::invalid_argument);
+  options.configuration = "S2";
+  options.estimator = "magic";
+  EXPECT_THROW(RunReplay(LineDataset().path, options, ::testing::TempDir() + "/replay_bad"), std::invalid_argument);
+}
+
+
+TEST(Replay, AHealthyDatasetHasNoSensorDeclaredFaulty) {
+  const ReplayResult result = RunReplay(LineDataset().path, ReplayOptions{}, ::testing::TempDir() + "/replay_healthy");
+  EXPECT_TRUE(result.fault_declarations.empty()) << result.json["sensor_faults"].dump();
+}
+
+TEST(Replay, InjectedSensorFaultsAreDeclaredForTheirWhiskersOnlyAndExcluded) {
+  ReplayOptions options;  // S2: arrays 0, 2, 3, 5 and both side arrays
+  options.faults = ParseSensorFaultPlan("frozen:0@5,zero:1@5,saturated:2@5,array:5@10,dropped:0.05", 9);
+  options.faults.faults.push_back({SensorFaultKind::kDrift, 3, 5.0, 0.02});
+  const ReplayResult result = RunReplay(LineDataset().path, options, ::testing::TempDir() + "/replay_faults");
+  std::map<int, std::string> declared;
+  for (const auto& [whisker, declarations] : result.fault_declarations) declared[whisker] = declarations.front().kind;
+  std::map<int, std::string> expected = {{0, "frozen"}, {1, "zero"}, {2, "saturated"}, {3, "implausible"}};
+  for (int w = 40; w < 48; ++w) expected[w] = "zero";
+  EXPECT_EQ(declared, expected) << result.json["sensor_faults"].dump();
+  // Excluded from the moment they were declared to the end: 35 s or 30 s at
+  // 100 Hz, less the dropped frames (never read).
+  EXPECT_GT(result.excluded_readings.at(1), 3200);
+  EXPECT_GT(result.excluded_readings.at(45), 2700);
+  EXPECT_NEAR(static_cast<double>(result.dropped_frames), 0.05 * 4000, 60);
+}
+
+TEST(Replay, NormalisesAReadingPerAxisLinearlyOverTheSensorsLinearRange) {
+  HallSensorOptions hall;  // +-130 mT at 0.098 mT per LSB
+  const int16_t clip_lsb = static_cast<int16_t>(std::lround(hall.linear_range_mT / hall.lsb_mT));
+  const NormalisedReading r = NormaliseReading(7, {0, clip_lsb, static_cast<int16_t>(-clip_lsb)}, hall);
+  EXPECT_EQ(r.whisker, 7);
+  EXPECT_FLOAT_EQ(r.field_01[0], 0.5f);
+  EXPECT_NEAR(r.field_01[1], 1.0, 1e-3);
+  EXPECT_NEAR(r.field_01[2], 0.0, 1e-3);
+  const NormalisedReading quarter = NormaliseReading(0, {static_cast<int16_t>(-clip_lsb / 2), 0, 0}, hall);
+  EXPECT_NEAR(quarter.field_01[0], 0.25, 1e-3);
+}
+
+TEST(Replay, GivesTheEstimatorTheNormalisedReadingsOfTheEnabledWhiskersAndRecordsItsStatistics) {
+  // The circle into its second loop: the first boxes come round again, a loop candidate.
+  const std::string path = ::testing::TempDir() + "/replay_circle_110s.mcap";
+  SimulationOptions simulation;
+  simulation.track.name = "circle";
+  simulation.track.loops = 2;
+  simulation.max_duration_s = 110.0;
+  DatasetWriter writer(path, MakeDatasetInfo(simulation, "whiskerbench test"));
+  Simulate(simulation, [&](const SimFrame& frame) { writer.Write(frame); });
+  writer.Close();
+
+  const std::string out = ::testing::TempDir() + "/replay_gate";
+  ReplayOptions options;
+  options.estimator = "core";
+  // A threshold every score meets: the gate sees readings (without them every
+  // candidate scores +infinity and is rejected by recognition).
+  options.estimator_parameters = {{"place_threshold", 1.0}};
+  const ReplayResult gated = RunReplay(path, options, out);
+  const nlohmann::json& closures = gated.json["loop_closures"];
+  ASSERT_GT(closures["accepted"].get<int>() + closures["rejected"].get<int>(), 0) << "no loop candidate to gate";
+  const nlohmann::json& statistics = gated.json["estimator_statistics"];
+  ASSERT_TRUE(statistics.contains("loop_candidates_rejected_by_place_recognition"));
+  EXPECT_EQ(statistics["loop_candidates_rejected_by_place_recognition"].get<int>(), 0);
+  EXPECT_EQ(gated.json["estimator_parameters"]["place_threshold"].get<double>(), 1.0);
+}
+
+// Two full loops of the circle: the second meets the first loop's boxes, and
+// the core closes loops there.
+TEST(Replay, ListsEveryAcceptedLoopClosureWithItsErrorAgainstTheTruth) {
+  const std::string path = ::testing::TempDir() + "/replay_circle_2loops.mcap";
+  SimulationOptions simulation;
+  simulation.track.name = "circle";
+  simulation.track.loops = 2;
+  DatasetWriter writer(path, MakeDatasetInfo(simulation, "whiskerbench test"));
+  Simulate(simulation, [&](const SimFrame& frame) { writer.Write(frame); });
+  writer.Close();
+
+  ReplayOptions options;
+  options.estimator = "core";
+  const ReplayResult result = RunReplay(path, options, ::testing::TempDir() + "/replay_closures");
+  const nlohmann::json& closures = result.json["loop_closures"];
+  ASSERT_GT(closures["accepted"].get<int>(), 0) << "no loop closed in two loops";
+  ASSERT_EQ(closures["each"].size(), closures["accepted"].get<size_t>());
+  int beyond = 0;
+  for (const nlohmann::json& c : closures["each"]) {
+    // From the earlier pass to the later one, a loop of the track apart at least.
+    EXPECT_GT(c["to_s"].get<double>() - c["from_s"].get<double>(), 20.0);
+    EXPECT_GE(c["error_m"].get<double>(), 0.0);
+    // The core's closures are within centimetres and about a degree of the
+    // truth (measured: at most 2.5 cm and 1.07 deg), well inside the 0.2 m /
+    // 5 deg that make one false.
+    EXPECT_LT(c["error_m"].get<double>(), 0.05);
+    EXPECT_LT(c["error_deg"].get<double>(), 1.5);
+    const bool is_false = c["error_m"].get<double>() > 0.2 || c["error_deg"].get<double>() > 5.0;
+    EXPECT_EQ(c["false"].get<bool>(), is_false);
+    beyond += is_false;
+  }
+  EXPECT_EQ(closures["false"].get<int>(), beyond);
+}
+
+}  // namespace
+}  // namespace wb

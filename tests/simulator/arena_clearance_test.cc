@@ -1,0 +1,162 @@
+// The arena layout and the tracks are designed together (docs/tracks.md):
+// boxes pass under the body between the screws, walls stay clear of the
+// chassis. These tests drive the reference poses past every obstacle.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <set>
+#include <string>
+
+#include "physics/arena.h"
+#include "simulator/calibration_places.h"
+#include "simulator/rm3_robot.h"
+#include "robot_model/tracks.h"
+
+namespace wb {
+namespace {
+
+struct Rect {
+  double cx, cy, yaw, half_x, half_y;
+};
+
+// Separating-axis test for two oriented rectangles in the plane.
+bool Overlap(const Rect& a, const Rect& b) {
+  const Rect* rects[2] = {&a, &b};
+  for (const Rect* r : rects) {
+    for (int axis = 0; axis < 2; ++axis) {
+      const double ax = axis == 0 ? std::cos(r->yaw) : -std::sin(r->yaw);
+      const double ay = axis == 0 ? std::sin(r->yaw) : std::cos(r->yaw);
+      auto radius = [&](const Rect& q) {
+        return q.half_x * std::abs(std::cos(q.yaw) * ax + std::sin(q.yaw) * ay) +
+               q.half_y * std::abs(-std::sin(q.yaw) * ax + std::cos(q.yaw) * ay);
+      };
+      const double distance = std::abs((b.cx - a.cx) * ax + (b.cy - a.cy) * ay);
+      if (distance > radius(a) + radius(b)) return false;
+    }
+  }
+  return true;
+}
+
+Rect ObstacleRect(const Obstacle& o) {
+  const Eigen::Vector3d size = ObstacleSize(o.kind);
+  return {o.x_m, o.y_m, o.yaw_rad, size.x() / 2, size.y() / 2};
+}
+
+Rect AtPose(const Pose2& pose, double x_robot, double y_robot, double half_x, double half_y) {
+  const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);
+  return {pose.x_m + c * x_robot - s * y_robot, pose.y_m + s * x_robot + c * y_robot, pose.yaw_rad, half_x, half_y};
+}
+
+// Distance from a point to an oriented rectangle (0 inside).
+double Distance(const Pose2& point, const Rect& r) {
+  const double dx = point.x_m - r.cx, dy = point.y_m - r.cy;
+  const double u = std::cos(r.yaw) * dx + std::sin(r.yaw) * dy;
+  const double v = -std::sin(r.yaw) * dx + std::cos(r.yaw) * dy;
+  return std::hypot(std::max(0.0, std::abs(u) - r.half_x), std::max(0.0, std::abs(v) - r.half_y));
+}
+
+bool IsWall(ObstacleKind kind) { return kind == ObstacleKind::kWall40x8x30 || kind == ObstacleKind::kWall15x20x40; }
+
+std::vector<TrackOptions> AllTracks() {
+  std::vector<TrackOptions> tracks;
+  for (const std::string& name : TrackNames()) {
+    for (uint64_t seed : {1, 2, 3}) {
+      TrackOptions options;
+      options.name = name;
+      options.loops = 1;
+      options.seed = seed;
+      if (name == "random") options.loops = 6;
+      tracks.push_back(options);
+      if (name != "random") break;
+    }
+  }
+  return tracks;
+}
+
+// Asserts that along `track` no screw runs into a box and no wall touches the chassis.
+void ExpectClearOfObstacles(const Track& track, const std::string& label) {
+  const ArenaLayout layout = ThesisArenaLayout();
+  const Rm3Options robot;
+  for (double t = 0; t <= track.duration_s(); t += 0.05) {
+    const Pose2 pose = track.At(t).pose;
+    const Rect chassis = AtPose(pose, 0, 0, robot.chassis_size_m.x() / 2, robot.chassis_size_m.y() / 2);
+    for (const Obstacle& o : layout.obstacles) {
+      const Rect obstacle = ObstacleRect(o);
+      if (IsWall(o.kind)) {
+        ASSERT_FALSE(Overlap(chassis, obstacle)) << label << " at t = " << t << " s hits " << ObstacleName(o.kind)
+                                                 << " at (" << o.x_m << ", " << o.y_m << ")";
+        continue;
+      }
+      for (int i = 0; i < kNumScrews; ++i) {
+        const Rect screw = AtPose(pose, kScrewSideX[i] * robot.screw_x_m, kScrewSideY[i] * robot.screw_y_m,
+                                  robot.screw_length_m / 2, robot.kinematics.radius_m);
+        ASSERT_FALSE(Overlap(screw, obstacle)) << label << " at t = " << t << " s: screw " << kScrewNames[i]
+                                               << " runs into " << ObstacleName(o.kind) << " at (" << o.x_m << ", "
+                                               << o.y_m << ")";
+      }
+    }
+  }
+}
+
+TEST(ArenaClearance, NoScrewEverRunsIntoABoxAndNoWallTouchesTheChassis) {
+  for (const TrackOptions& options : AllTracks()) {
+    ExpectClearOfObstacles(MakeTrack(options), options.name + " (seed " + std::to_string(options.seed) + ")");
+  }
+}
+
+TEST(ArenaClearance, CalibrationSpinsClearEveryObstacleAndOnlyBrickPlacesHaveABoxWithinReach) {
+  const ArenaLayout layout = ThesisArenaLayout();
+  const Rm3Options robot;
+  for (const CalibrationPlace& place : CalibrationPlaces()) {
+    const Track track = MakeTrack(CalibrationSpinOptions(place, 1).track);
+    ExpectClearOfObstacles(track, "spin at " + place.name);
+    std::set<size_t> under_whiskers;
+    double nearest_wall_m = 1e9;
+    for (double t = 0; t <= track.duration_s(); t += 0.05) {
+      const Rect bottom_field = AtPose(track.At(t).pose, 0, 0, 0.3, 0.2);
+      for (size_t k = 0; k < layout.obstacles.size(); ++k) {
+        if (Overlap(bottom_field, ObstacleRect(layout.obstacles[k]))) under_whiskers.insert(k);
+      }
+    }
+    for (const Obstacle& o : layout.obstacles) {
+      if (IsWall(o.kind)) nearest_wall_m = std::min(nearest_wall_m, Distance(place.pose, ObstacleRect(o)));
+    }
+    const bool bricks = place.kind == "bricks" || place.kind == "spoiled";
+    EXPECT_EQ(under_whiskers.size(), bricks ? 1u : 0u) << place.name;
+    // Side whisker tips reach 0.59 m from the centre, the chassis corners 0.62 m,
+    // which ExpectClearOfObstacles keeps off every wall: no place has a wall in reach.
+    if (place.kind == "wall") {
+      EXPECT_LT(nearest_wall_m, 0.8) << place.name;
+    }
+    EXPECT_EQ(place.moving_obstacles.empty(), place.kind != "spoiled") << place.name;
+  }
+}
+
+TEST(ArenaClearance, EveryBoxPassesUnderTheBodyOnSomeTrackAndEveryWallBesideIt) {
+  const ArenaLayout layout = ThesisArenaLayout();
+  const Rm3Options robot;
+  std::set<size_t> passed;
+  for (const TrackOptions& options : AllTracks()) {
+    const Track track = MakeTrack(options);
+    for (double t = 0; t <= track.duration_s(); t += 0.05) {
+      const Pose2 pose = track.At(t).pose;
+      // Walls: within the side whiskers' reach (0.525 m from the centre line).
+      const Rect reach = AtPose(pose, 0, 0, robot.chassis_size_m.x() / 2, 0.53);
+      const Rect body = AtPose(pose, 0, 0, robot.chassis_size_m.x() / 2, 0.2);
+      for (size_t k = 0; k < layout.obstacles.size(); ++k) {
+        const Obstacle& o = layout.obstacles[k];
+        if (Overlap(IsWall(o.kind) ? reach : body, ObstacleRect(o))) passed.insert(k);
+      }
+    }
+  }
+  for (size_t k = 0; k < layout.obstacles.size(); ++k) {
+    EXPECT_TRUE(passed.count(k)) << ObstacleName(layout.obstacles[k].kind) << " at (" << layout.obstacles[k].x_m
+                                 << ", " << layout.obstacles[k].y_m << ") is never reached by any whisker";
+  }
+}
+
+}  // namespace
+}  // namespace wb

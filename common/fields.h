@@ -160,19 +160,26 @@ void ApplyJsonFields(const nlohmann::json& overrides, const std::string& owner, 
   options->Visit(reader);
 }
 
+namespace internal {
+
+// A local class may not have member templates, so the lister lives here.
+struct FieldLister : PrefixedVisitor<FieldLister> {
+  template <typename T>
+  void operator()(const Field<T>& f) {
+    const char* type = std::is_same_v<T, bool>         ? "bool"
+                       : std::is_integral_v<T>         ? "integer"
+                       : std::is_floating_point_v<T>   ? "number"
+                                                       : "string";
+    fields.push_back({Name(f.name), type, *f.value, std::string(f.doc)});
+  }
+  std::vector<FieldDescription> fields;
+};
+
+}  // namespace internal
+
 template <typename Options>
 std::vector<FieldDescription> ListFields(Options options) {
-  struct Lister : internal::PrefixedVisitor<Lister> {
-    template <typename T>
-    void operator()(const Field<T>& f) {
-      const char* type = std::is_same_v<T, bool>         ? "bool"
-                         : std::is_integral_v<T>         ? "integer"
-                         : std::is_floating_point_v<T>   ? "number"
-                                                         : "string";
-      fields.push_back({Name(f.name), type, *f.value, std::string(f.doc)});
-    }
-    std::vector<FieldDescription> fields;
-  } lister;
+  internal::FieldLister lister;
   options.Visit(lister);
   return lister.fields;
 }

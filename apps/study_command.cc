@@ -4,11 +4,13 @@
 #include <memory>
 
 #include "apps/commands.h"
-#include "study/dataset_cache.h"
 #include "apps/json_argument.h"
-#include "study/calibration_study.h"
-#include "study/study.h"
 #include "robot_model/whisker_configurations.h"
+#include "study/calibration_study.h"
+#include "study/dataset_cache.h"
+#include "study/run_summary.h"
+#include "study/study_plan.h"
+#include "study/study_runner.h"
 
 namespace wb {
 
@@ -94,7 +96,7 @@ void RunStudyCommand(StudyArgs& args) {
       RecordDatasets(plan.datasets, options.output_dir, options.jobs, args);
 
   int reused = 0;
-  const nlohmann::json study = RunStudy(options, plan, datasets, [&](int done, int total, int cached) {
+  const StudyResult study = RunStudy(options, plan, datasets, [&](int done, int total, int cached) {
     reused = cached;
     if (args.quiet) return;
     std::fprintf(stderr, "\rreplays %d of %d (%d reused from an earlier run)", done, total, cached);
@@ -108,7 +110,7 @@ void RunStudyCommand(StudyArgs& args) {
   for (const std::string& track : plan.tracks) {
     for (const FaultCase& fault_case : plan.fault_cases) {
       for (const std::string& estimator : plan.estimators) {
-        const RunSummary r = SummariseRuns(study["runs"], track, estimator, fault_case.name);
+        const RunSummary r = SummariseRuns(study.runs, track, estimator, fault_case.name);
         std::printf("%-8s %-14s %-10s %12.3f %12.3f %9.1f %5d/%-2d %9d/%d/%d\n", track.c_str(), fault_case.name.c_str(),
                     estimator.c_str(), r.mean_odom_rmse_m, r.mean_est_rmse_m, r.mean_difference_pct,
                     r.better_than_odometry, r.runs, r.accepted, r.rejected, r.false_accepted);
@@ -119,7 +121,7 @@ void RunStudyCommand(StudyArgs& args) {
   std::printf("(means over %zu configuration(s) x %zu seed(s), final loop of %d)\n", plan.configurations.size(),
               plan.seeds.size(), plan.loops);
   std::printf("report       %s/report.md\nresults      %s/study.json\n", phase_dir.c_str(), phase_dir.c_str());
-  std::printf("replays      %zu, %d reused from an earlier run of this build\n", study["runs"].size(), reused);
+  std::printf("replays      %zu, %d reused from an earlier run of this build\n", study.runs.size(), reused);
   std::printf("wall time    %.1f s with %d job(s)\n", wall_s, options.jobs);
 }
 

@@ -8,8 +8,18 @@ configure_file(thesis_reference.cc.in ${CMAKE_CURRENT_BINARY_DIR}/thesis_referen
 add_library(wb_study
   calibration_study.cc
   dataset_cache.cc
+  dataset_key.cc
   place_calibration.cc
-  study.cc
+  ranking.cc
+  report_format.cc
+  run_summary.cc
+  study_options.cc
+  study_pictures.cc
+  study_plan.cc
+  study_record.cc
+  study_report.cc
+  study_result.cc
+  study_runner.cc
   ${CMAKE_CURRENT_BINARY_DIR}/thesis_reference.cc
 )
 target_link_libraries(wb_study PUBLIC wb_replay wb_simulator wb_io wb_golden nlohmann_json::nlohmann_json)

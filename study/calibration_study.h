@@ -22,8 +22,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "replay/replay_run.h"
+#include "study/dataset_key.h"
 #include "study/place_calibration.h"
-#include "study/study.h"
 
 namespace wb {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "study/study.h"
+#include "study/dataset_key.h"
 
 namespace wb {
 

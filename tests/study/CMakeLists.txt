@@ -1,3 +1,12 @@
 wb_add_test_program(study_tests
-  SOURCES place_calibration_test.cc study_test.cc
+  SOURCES
+    calibration_study_test.cc
+    dataset_key_test.cc
+    place_calibration_test.cc
+    ranking_test.cc
+    report_format_test.cc
+    run_summary_test.cc
+    study_options_test.cc
+    study_plan_test.cc
+    study_record_test.cc
   LIBS wb_study)

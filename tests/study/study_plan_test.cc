@@ -1,10 +1,9 @@
-#include "study/study.h"
+#include "study/study_plan.h"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
 
-#include "study/calibration_study.h"
 #include "robot_model/whisker_configurations.h"
 
 #include "tests/common/per_test_directory.h"
@@ -21,6 +20,16 @@ class StudyPlanTest : public PerTestDirectoryTest {
     return options;
   }
 };
+
+// A plan of two tracks, two configurations, one seed and three estimators.
+StudyPlan SmallPlan(const std::string& dir) {
+  StudyOptions options;
+  options.output_dir = dir;
+  options.tracks = {"line", "circle"};
+  options.configurations = {"S2", "N3"};
+  options.loops = 1;
+  return PlanStudy(options);
+}
 
 TEST_F(StudyPlanTest, PhaseOneIsEverySixteenConfigurationsOnFourTracksWithThreeLoops) {
   const StudyPlan plan = PlanStudy(Options(StudyPhase::kPhase1));
@@ -103,16 +112,6 @@ TEST_F(StudyPlanTest, WithPerAxisHingesEveryRecordingOfTheStudyHasThemAndAFileOf
   EXPECT_FALSE(PlanStudy(Options(StudyPhase::kFaults)).datasets.back().per_axis_hinge);
 }
 
-TEST(DatasetFileNameTest, NamesARecordingByTrackLoopsAndSeedAndByItsFaultyMastsOrItsCalibrationPlace) {
-  EXPECT_EQ(DatasetFileName({"circle", 3, 1, "", ""}), "circle_3loops_seed1.mcap");
-  const std::string masts = DatasetFileName({"circle", 3, 1, "broken:12@30.5,stuck:40@10", ""});
-  EXPECT_EQ(masts.rfind("circle_3loops_seed1_2masts_", 0), 0u) << masts;
-  EXPECT_EQ(masts.size(), std::string("circle_3loops_seed1_2masts_0123456789.mcap").size()) << masts;
-  EXPECT_NE(masts, DatasetFileName({"circle", 3, 1, "broken:12@30.5,stuck:40@11", ""}));
-  EXPECT_EQ(DatasetFileName({"spin", 1, 2, "", "B1"}), "spin_B1_seed2.mcap");
-  EXPECT_EQ(DatasetFileName({"eight", 3, 1, "", "", true}), "eight_3loops_seed1_per_axis.mcap");
-}
-
 TEST_F(StudyPlanTest, RejectsAnUnknownTrackConfigurationOrEstimatorBeforeAnyWork) {
   StudyOptions options = Options(StudyPhase::kPhase1);
   options.tracks = {"zigzag"};
@@ -132,45 +131,52 @@ TEST_F(StudyPlanTest, RejectsAnUnknownTrackConfigurationOrEstimatorBeforeAnyWork
   EXPECT_THROW(PlanStudy(options), std::invalid_argument);
 }
 
-nlohmann::json RunRecordOf(const std::string& track, const std::string& config, const std::string& estimator,
-                   double difference_pct) {
-  return {{"track", track}, {"config", config}, {"estimator", estimator}, {"difference_pct", difference_pct}};
+TEST_F(StudyPlanTest, EveryCellIsOneReplayByTrackSeedConfigurationFaultCaseAndEstimator) {
+  const std::vector<StudyCell> cells = StudyCells(SmallPlan(dir_.string()));
+  ASSERT_EQ(cells.size(), 2u * 2u * 3u);
+  EXPECT_EQ(cells[0].track, "line");
+  EXPECT_EQ(cells[0].configuration, "S2");
+  EXPECT_EQ(cells[0].estimator, "odometry");
+  EXPECT_EQ(cells[1].estimator, "thesis");  // the estimator varies fastest
+  EXPECT_EQ(cells[3].configuration, "N3");
+  EXPECT_EQ(cells[6].track, "circle");
+  for (const StudyCell& cell : cells) {
+    EXPECT_EQ(cell.seed, 1u);
+    EXPECT_EQ(cell.fault_name, "none");
+  }
+  // The fault case varies just slower than the estimator.
+  const std::vector<StudyCell> fault_cells = StudyCells(PlanStudy(Options(StudyPhase::kFaults)));
+  EXPECT_EQ(fault_cells[2].estimator, "core");
+  EXPECT_EQ(fault_cells[2].fault_name, "none");
+  EXPECT_EQ(fault_cells[3].estimator, "odometry");
+  EXPECT_EQ(fault_cells[3].fault_name, "4 whiskers");
 }
 
-TEST(RankConfigurations, PlacesPerTrackByDifferenceThenOrdersByAveragePlace) {
-  StudyPlan plan;
-  plan.tracks = {"line", "circle"};
-  plan.configurations = {"N1", "N2", "N3"};
-  const nlohmann::json runs = {RunRecordOf("line", "N1", "core", 10.0),  RunRecordOf("line", "N2", "core", 30.0),
-                               RunRecordOf("line", "N3", "core", 20.0),  RunRecordOf("circle", "N1", "core", 50.0),
-                               RunRecordOf("circle", "N2", "core", 40.0), RunRecordOf("circle", "N3", "core", -5.0),
-                               // another estimator and a second seed of N3 on the line
-                               RunRecordOf("line", "N1", "thesis", 99.0), RunRecordOf("line", "N3", "core", 40.0)};
-  const std::vector<RankedConfiguration> ranked = RankConfigurations(plan, runs, "core", "difference_pct");
-  ASSERT_EQ(ranked.size(), 3u);
-  // line: N2 has 30 %, N3 the mean of its two seeds, also 30 %: the tie keeps the plan order.
-  EXPECT_DOUBLE_EQ(ranked[0].difference_pct.at("line"), 30.0);
-  EXPECT_EQ(ranked[0].configuration, "N2");  // places line 1, circle 2: average 1.5, mean 35 %
-  EXPECT_EQ(ranked[0].place.at("line"), 1);
-  EXPECT_EQ(ranked[0].place.at("circle"), 2);
-  EXPECT_DOUBLE_EQ(ranked[0].average_place, 1.5);
-  EXPECT_DOUBLE_EQ(ranked[0].average_difference_pct, 35.0);
-  EXPECT_EQ(ranked[1].configuration, "N1");  // line 3, circle 1: average 2, mean 30 %
-  EXPECT_DOUBLE_EQ(ranked[1].average_place, 2.0);
-  EXPECT_EQ(ranked[2].configuration, "N3");  // line 2, circle 3: average 2.5
-  EXPECT_DOUBLE_EQ(ranked[2].difference_pct.at("line"), 30.0);
-  EXPECT_DOUBLE_EQ(ranked[2].average_place, 2.5);
+TEST_F(StudyPlanTest, TheRankingEstimatorIsCoreWhenItRunsElseThesisElseTheLastOne) {
+  StudyOptions options = Options(StudyPhase::kPhase1);
+  EXPECT_EQ(PlanStudy(options).ranking_estimator, "core");
+  options.estimators = {"thesis", "odometry"};
+  EXPECT_EQ(PlanStudy(options).ranking_estimator, "thesis");
+  options.estimators = {"odometry"};
+  EXPECT_EQ(PlanStudy(options).ranking_estimator, "odometry");
 }
 
-TEST(CalibrationStudyTest, RecordsOneSpinPerPlaceAndEachTrackOnceAndRejectsAnUnknownPlace) {
-  CalibrationStudyOptions options;
-  const std::vector<DatasetKey> keys = CalibrationStudyDatasets(options);
-  ASSERT_EQ(keys.size(), 8u + 2u);
-  EXPECT_EQ(DatasetFileName(keys.front()), "spin_B1_seed1.mcap");
-  // The tracks are the other studies' recordings of them.
-  EXPECT_EQ(DatasetFileName(keys.back()), "random_3loops_seed1.mcap");
-  options.places = {"B1", "X9"};
-  EXPECT_THROW(CalibrationStudyDatasets(options), std::invalid_argument);
+TEST(StudyRunFolder, NamesARunByTrackConfigurationEstimatorAndSeedAndItsFaultCaseWithUnderscores) {
+  StudyCell cell{"line", 3, "S2", "core", 0, "none"};
+  EXPECT_EQ(RunFolder(cell), "runs/line/S2_core_seed3");
+  cell.fault_name = "8 masts";
+  EXPECT_EQ(RunFolder(cell), "runs/line/S2_core_seed3_faults_8_masts");
+}
+
+TEST_F(StudyPlanTest, ACellOfTheMastCaseReplaysTheRecordingWithTheFaultyMasts) {
+  const StudyPlan plan = PlanStudy(Options(StudyPhase::kFaults));
+  const std::vector<StudyCell> cells = StudyCells(plan);
+  const StudyCell& last = cells.back();  // eight, the masts' case
+  ASSERT_EQ(last.fault_name, "8 masts");
+  EXPECT_EQ(DatasetFileName(CellDataset(plan, last)), DatasetFileName(plan.datasets.back()));
+  EXPECT_EQ(DatasetFileName(CellDataset(plan, cells.front())), "line_3loops_seed1.mcap");
+  // The unit faults are injected into the healthy recording.
+  EXPECT_EQ(DatasetFileName(CellDataset(plan, cells[3])), "line_3loops_seed1.mcap") << cells[3].fault_name;
 }
 
 }  // namespace

@@ -1,0 +1,44 @@
+#include "study/study_options.h"
+
+#include <stdexcept>
+
+#include "common/fields.h"
+#include "study/option_rules.h"
+
+namespace wb {
+
+StudyPhase ParseStudyPhase(const std::string& text) {
+  if (text == "1") return StudyPhase::kPhase1;
+  if (text == "2") return StudyPhase::kPhase2;
+  if (text == "final") return StudyPhase::kFinal;
+  if (text == "faults") return StudyPhase::kFaults;
+  throw std::invalid_argument("unknown study phase '" + text + "': expected 1, 2, final or faults");
+}
+
+std::string StudyPhaseName(StudyPhase phase) {
+  switch (phase) {
+    case StudyPhase::kPhase1: return "phase1";
+    case StudyPhase::kPhase2: return "phase2";
+    case StudyPhase::kFinal: return "final";
+    case StudyPhase::kFaults: return "faults";
+  }
+  throw std::logic_error("unknown study phase");
+}
+
+bool StudyOptions::IsValid(std::string* why) const {
+  return Require(loops == 0 || (loops >= 1 && loops <= 20),
+                 "loops must be 0 (the phase's default) or 1..20, got " + std::to_string(loops), why) &&
+         Require(seeds == 0 || (seeds >= 1 && seeds <= 100),
+                 "seeds must be 0 (the phase's default) or 1..100, got " + std::to_string(seeds), why) &&
+         Require(jobs >= 1, "jobs must be at least 1, got " + std::to_string(jobs), why) &&
+         Require(!output_dir.empty(), "output_dir must name a folder, got an empty name", why) &&
+         Require(!estimators.empty(), "estimators must name at least one estimator, got none", why) &&
+         ListsEachOnce(tracks, "tracks", why) && ListsEachOnce(configurations, "configurations", why) &&
+         ListsEachOnce(estimators, "estimators", why) &&
+         Require(phase != StudyPhase::kFaults || configurations.size() <= 1,
+                 "configurations must be at most one in the fault study, got " +
+                     std::to_string(configurations.size()),
+                 why);
+}
+
+}  // namespace wb

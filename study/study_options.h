@@ -1,0 +1,47 @@
+#pragma once
+
+// What a study of the thesis protocol runs (study_plan.h resolves the
+// defaults): the phase, the grid and how it is replayed.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "replay/replay_run.h"
+
+namespace wb {
+
+enum class StudyPhase { kPhase1, kPhase2, kFinal, kFaults };
+
+// "1", "2", "final" or "faults"; throws std::invalid_argument otherwise.
+StudyPhase ParseStudyPhase(const std::string& text);
+// "phase1", "phase2", "final", "faults": the phase's folder and its name in study.json.
+std::string StudyPhaseName(StudyPhase phase);
+
+struct StudyOptions {
+  StudyPhase phase = StudyPhase::kPhase1;  // the thesis's first phase (section 3.4)
+  uint64_t seed = 1;  // dataset seed of the first (phase 2: S, S+1, ...)
+  // Empty: the phase's defaults (see PlanStudy).
+  std::vector<std::string> tracks;
+  std::vector<std::string> configurations;
+  // The thesis's estimator beside odometry and ours; the last of thesis and core ranks.
+  std::vector<std::string> estimators = {"odometry", "thesis", "core"};
+  int loops = 0;  // 0: 3 in phases 1 and 2, 5 in the final test (thesis 3.4, 4.2)
+  int seeds = 0;  // 0: 5 in phase 2 (thesis 3.4), 1 otherwise
+  int jobs = 1;   // replays in parallel; results do not depend on it
+  std::string output_dir = "study";  // <output_dir>/<phase>/, beside datasets/
+  // A snapshot and a chart of the error per loop per track, in the report.
+  bool render = true;
+  // Reuse complete results of this build in the run folders (see RunStudy).
+  bool reuse_results = true;
+  ReplayOptions replay;  // voxel size, zeroing, estimator parameters (configuration/estimator are set per run)
+  // Record the datasets with Bullet's per-axis hinge springs instead of the
+  // axisymmetric ones (MastOptions::axisymmetric_hinge), as a what-if.
+  bool per_axis_hinge = false;
+
+  // The rules that need no registry; PlanStudy checks the names of tracks,
+  // configurations and estimators against theirs.
+  bool IsValid(std::string* why) const;
+};
+
+}  // namespace wb

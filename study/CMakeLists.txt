@@ -11,6 +11,7 @@ add_library(wb_study
   dataset_cache.cc
   dataset_key.cc
   place_calibration.cc
+  place_calibration_outputs.cc
   ranking.cc
   report_format.cc
   run_summary.cc

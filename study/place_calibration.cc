@@ -1,18 +1,17 @@
 #include "study/place_calibration.h"
 
 #include <cmath>
-#include <iomanip>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 
-#include "golden/curve_chart.h"
+#include "common/fields.h"
+#include "common/file_util.h"
 #include "golden/png_io.h"
 #include "io/dataset_reader.h"
-#include "common/file_util.h"
 #include "replay/replay_run.h"
 #include "robot_model/tracks.h"
 #include "robot_model/whisker_configurations.h"
+#include "study/place_calibration_outputs.h"
 #include "whiskerbench/version.h"
 
 namespace wb {
@@ -34,61 +33,16 @@ nlohmann::json TurnEndJson(int index, const PlaceCalibrationResult& r, double tr
           {"true_turn_deg", Number(true_deg)}};
 }
 
-std::string ScoresCsv(const PlaceCalibrationResult& r) {
-  const SpinCalibration& c = r.calibration;
-  std::ostringstream csv;
-  csv << std::setprecision(17);
-  csv << "template,time_s,true_turn_deg,min_score,detection_score,filtered_score,region\n";
-  for (size_t j = 0; j < c.min_score.size(); ++j) {
-    csv << j << ',' << r.template_time_s[j] << ',' << r.true_turn_deg[j] << ',' << c.min_score[j] << ','
-        << c.detection_score[j] << ',' << c.filtered_score[j] << ',' << SpinRegionName(c.region[j]) << '\n';
-  }
-  return csv.str();
-}
-
-Image ScoresChart(const PlaceCalibrationResult& r, const std::string& title) {
-  const SpinCalibration& c = r.calibration;
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  auto finite_or_gap = [&](const std::vector<double>& v) {
-    std::vector<double> out(v.size());
-    for (size_t j = 0; j < v.size(); ++j) out[j] = std::isfinite(v[j]) ? v[j] : nan;
-    return out;
-  };
-  std::vector<CurveSeries> series = {{"minimum difference score D", {150, 150, 150}, finite_or_gap(c.min_score)},
-                                     {"filtered detection score r (eq. 9)", {0, 114, 189}, finite_or_gap(c.filtered_score)}};
-  CurveChartOptions options;
-  options.title = title;
-  options.x_label = "time since the turning began [s]";
-  options.x_start = 0.0;
-  options.x_step = r.template_time_s.size() > 1 ? r.template_time_s[1] - r.template_time_s[0] : 1.0;
-  auto time_of = [&](int index) { return r.template_time_s[static_cast<size_t>(index)] - r.turn_start_s; };
-  if (c.novel_begin >= 0 && c.novel_end > c.novel_begin) {
-    options.bands.push_back({"novel turn", time_of(c.novel_begin), time_of(c.novel_end - 1), {255, 236, 200}});
-  }
-  if (c.first_turn_end >= 0 && c.second_turn_end > c.first_turn_end) {
-    options.bands.push_back({"familiar turn", time_of(c.first_turn_end), time_of(c.second_turn_end - 1), {210, 235, 210}});
-  }
-  if (c.first_turn_end >= 0) options.vertical_lines.push_back({"turn ends found", time_of(c.first_turn_end), {217, 83, 25}});
-  if (c.second_turn_end >= 0) options.vertical_lines.push_back({"", time_of(c.second_turn_end), {217, 83, 25}});
-  if (std::isfinite(c.threshold.s_thresh)) {
-    options.horizontal_lines.push_back({"threshold (eq. 4)", c.threshold.s_thresh, {126, 47, 142}});
-  }
-  return RenderCurveChart(series, options);
-}
-
-}  // namespace
-
-PlaceCalibrationResult CalibratePlace(const std::string& dataset_path, const PlaceCalibrationOptions& options,
-                                      const std::string& output_dir) {
-  const WhiskerMask mask = ParseWhiskerConfiguration(options.configuration);
-  const DatasetReader reader(dataset_path);
+// One template per frame while the robot turns, with its time and true turn
+// in *result (and result->turn_start_s).
+std::vector<SuperTemplate> TurningTemplates(const std::string& dataset_path, const DatasetReader& reader,
+                                            const WhiskerMask& mask, const SuperTemplateOptions& options,
+                                            PlaceCalibrationResult* result) {
   const DatasetHeader& header = reader.header();
   HallUnitGeometry geometry;
   HallSensorOptions hall;
   SensorModelFromParameters(header.parameters_json, &geometry, &hall);
-
-  PlaceCalibrationResult result;
-  SuperTemplateBuilder builder(options.templates);
+  SuperTemplateBuilder builder(options);
   std::vector<SuperTemplate> templates;
   // The behaviour starts after the track's standstill (tracks.h settle_s) and
   // its warm-up turns: the robot knows when, as it commands the turning (the
@@ -97,14 +51,14 @@ PlaceCalibrationResult CalibratePlace(const std::string& dataset_path, const Pla
   // while standing.)
   const TrackOptions track_options = TrackOptionsOfDataset(header);
   const double settle_s = track_options.settle_s;
-  result.turn_start_s = MakeTrack(track_options).TimeAfterTurning_s(2.0 * M_PI * track_options.spin_warmup_turns);
+  result->turn_start_s = MakeTrack(track_options).TimeAfterTurning_s(2.0 * M_PI * track_options.spin_warmup_turns);
   bool turning = false;
   double previous_yaw = 0.0, turned_rad = 0.0;
   double last_stamp_s = 0.0;
   reader.ForEachFrame([&](const SimFrame& frame) {
     last_stamp_s = frame.stamp_ns * 1e-9;
     if (!turning) {
-      if (frame.stamp_ns * 1e-9 < result.turn_start_s - 1e-9) return;
+      if (frame.stamp_ns * 1e-9 < result->turn_start_s - 1e-9) return;
       turning = true;
       previous_yaw = Yaw(frame.T_world_robot);
     }
@@ -117,21 +71,40 @@ PlaceCalibrationResult CalibratePlace(const std::string& dataset_path, const Pla
     }
     builder.AddFrame(readings);
     templates.push_back(builder.Current());
-    result.template_time_s.push_back(frame.stamp_ns * 1e-9);
-    result.true_turn_deg.push_back(std::abs(turned_rad) * 180.0 / M_PI);
+    result->template_time_s.push_back(frame.stamp_ns * 1e-9);
+    result->true_turn_deg.push_back(std::abs(turned_rad) * 180.0 / M_PI);
   });
   if (!turning) {
     throw std::runtime_error("dataset '" + dataset_path + "' ends before the turning starts at " +
-                             std::to_string(result.turn_start_s) + " s");
+                             std::to_string(result->turn_start_s) + " s");
   }
   // And it ends before the closing standstill: standing, every template
   // repeats the one before, which the detector would take for a turn's end.
   const double turn_end_s = last_stamp_s - settle_s;
-  while (templates.size() > 1 && result.template_time_s.back() > turn_end_s + 1e-9) {
+  while (templates.size() > 1 && result->template_time_s.back() > turn_end_s + 1e-9) {
     templates.pop_back();
-    result.template_time_s.pop_back();
-    result.true_turn_deg.pop_back();
+    result->template_time_s.pop_back();
+    result->true_turn_deg.pop_back();
   }
+  return templates;
+}
+
+}  // namespace
+
+bool PlaceCalibrationOptions::IsValid(std::string* why) const {
+  return Require(!configuration.empty(), "configuration must name the whiskers of the templates, got an empty name",
+                 why);
+}
+
+PlaceCalibrationResult CalibratePlace(const std::string& dataset_path, const PlaceCalibrationOptions& options,
+                                      const std::string& output_dir) {
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("place calibration: " + why);
+  const WhiskerMask mask = ParseWhiskerConfiguration(options.configuration);
+  const DatasetReader reader(dataset_path);
+  const DatasetHeader& header = reader.header();
+  PlaceCalibrationResult result;
+  const std::vector<SuperTemplate> templates = TurningTemplates(dataset_path, reader, mask, options.templates, &result);
 
   result.calibration = CalibrateFromSpins(templates, options.spin);
   const SpinCalibration& c = result.calibration;

@@ -25,10 +25,13 @@
 namespace wb {
 
 struct PlaceCalibrationOptions {
-  std::string configuration = "S2";  // the whiskers whose readings make the templates
-  SuperTemplateOptions templates;
-  SpinCalibrationOptions spin;
+  // The whiskers whose readings make the templates: the final test's (thesis Table 4).
+  std::string configuration = "S2";
+  SuperTemplateOptions templates;  // checked by SuperTemplateBuilder
+  SpinCalibrationOptions spin;     // checked by CalibrateFromSpins
   std::string chart_title;  // of scores.png; empty: the dataset's track, seed and the configuration
+
+  bool IsValid(std::string* why) const;
 };
 
 struct PlaceCalibrationResult {
@@ -43,9 +46,9 @@ struct PlaceCalibrationResult {
   nlohmann::json json;  // the content of calibration.json
 };
 
-// Throws std::runtime_error / std::invalid_argument with a clear message for a
-// bad dataset, configuration or output folder, or a recording that ends
-// before the turning starts. `output_dir` empty: no files.
+// Throws std::runtime_error / std::invalid_argument with a clear message for
+// options that are not valid, a bad dataset, configuration or output folder,
+// or a recording that ends before the turning starts. `output_dir` empty: no files.
 PlaceCalibrationResult CalibratePlace(const std::string& dataset_path, const PlaceCalibrationOptions& options,
                                       const std::string& output_dir);
 

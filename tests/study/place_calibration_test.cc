@@ -100,5 +100,25 @@ TEST(PlaceCalibration, ARecordingThatEndsBeforeTheTurningStartsIsAClearError) {
   }
 }
 
+TEST(PlaceCalibrationOptions, TheTemplatesHaveAConfigurationOfWhiskers) {
+  PlaceCalibrationOptions options;
+  std::string why;
+  EXPECT_TRUE(options.IsValid(&why)) << why;
+  options.configuration = "";
+  EXPECT_FALSE(options.IsValid(&why));
+  EXPECT_EQ(why, "configuration must name the whiskers of the templates, got an empty name");
+}
+
+TEST(PlaceCalibration, OptionsThatAreNotValidFailBeforeTheDatasetIsOpened) {
+  PlaceCalibrationOptions options;
+  options.configuration = "";
+  try {
+    CalibratePlace("/nonexistent/spin.mcap", options, "");
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "place calibration: configuration must name the whiskers of the templates, got an empty name");
+  }
+}
+
 }  // namespace
 }  // namespace wb

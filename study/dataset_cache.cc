@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "common/fields.h"
 #include "simulator/simulation_dataset.h"
 #include "simulator/calibration_places.h"
 #include "io/dataset_reader.h"
@@ -74,8 +75,15 @@ std::string WhyStale(const std::string& path, const DatasetKey& key) {
 
 }  // namespace
 
+bool DatasetCacheOptions::IsValid(std::string* why) const {
+  return Require(!dir.empty(), "dir must name the folder of the recordings, got an empty name", why) &&
+         Require(jobs >= 1, "jobs must be at least 1, got " + std::to_string(jobs), why);
+}
+
 std::map<DatasetKey, std::string> EnsureDatasets(const std::vector<DatasetKey>& keys,
                                                  const DatasetCacheOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("dataset cache: " + why);
   MakeDirectories(options.dir);
   std::map<DatasetKey, std::string> paths;
   std::vector<DatasetKey> to_simulate;

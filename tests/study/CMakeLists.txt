@@ -1,6 +1,7 @@
 wb_add_test_program(study_tests
   SOURCES
     calibration_study_test.cc
+    dataset_cache_test.cc
     dataset_key_test.cc
     place_calibration_test.cc
     ranking_test.cc

@@ -24,7 +24,7 @@ struct StudyOptions {
   // Empty: the phase's defaults (see PlanStudy).
   std::vector<std::string> tracks;
   std::vector<std::string> configurations;
-  // The thesis's estimator beside odometry and ours; the last of thesis and core ranks.
+  // Odometry, the thesis's SLAM and ours (core ranks the configurations where it runs, PlanStudy).
   std::vector<std::string> estimators = {"odometry", "thesis", "core"};
   int loops = 0;  // 0: 3 in phases 1 and 2, 5 in the final test (thesis 3.4, 4.2)
   int seeds = 0;  // 0: 5 in phase 2 (thesis 3.4), 1 otherwise

@@ -6,10 +6,22 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_S
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/data/thesis_results.json WB_THESIS_RESULTS_JSON)
 configure_file(thesis_reference.cc.in ${CMAKE_CURRENT_BINARY_DIR}/thesis_reference.cc @ONLY)
 add_library(wb_study
+  calibration_report.cc
   calibration_study.cc
   dataset_cache.cc
+  dataset_key.cc
   place_calibration.cc
-  study.cc
+  place_calibration_outputs.cc
+  ranking.cc
+  report_format.cc
+  run_summary.cc
+  study_options.cc
+  study_pictures.cc
+  study_plan.cc
+  study_record.cc
+  study_report.cc
+  study_result.cc
+  study_runner.cc
   ${CMAKE_CURRENT_BINARY_DIR}/thesis_reference.cc
 )
 target_link_libraries(wb_study PUBLIC wb_replay wb_simulator wb_io wb_golden nlohmann_json::nlohmann_json)

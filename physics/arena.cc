@@ -7,10 +7,19 @@
 #include <memory>
 #include <stdexcept>
 
+#include "common/fields.h"
 #include "common/random.h"
+#include "physics/number_text.h"
 #include "physics/world.h"
 
 namespace wb {
+
+bool FloorOptions::IsValid(std::string* why) const {
+  return Require(roughness_stddev_m >= 0.0,
+                 "roughness_stddev_m must not be negative, got " + NumberText(roughness_stddev_m), why) &&
+         Require(cell_size_m > 0.0, "cell_size_m must be positive, got " + NumberText(cell_size_m), why) &&
+         Require(friction >= 0.0, "friction must not be negative, got " + NumberText(friction), why);
+}
 
 Eigen::Vector3d ObstacleSize(ObstacleKind kind) {
   switch (kind) {
@@ -121,6 +130,8 @@ btTransform MovingObstaclePose(const MovingObstacle& o, double t_s) {
 }  // namespace
 
 ArenaBodies BuildArena(World& world, const ArenaLayout& layout, uint64_t seed) {
+  std::string why;
+  if (!layout.floor.IsValid(&why)) throw std::invalid_argument("BuildArena: floor: " + why);
   const int mask = kGroupRobot | kGroupWhisker;
   if (layout.floor.roughness_stddev_m <= 0.0) {
     auto* plane = world.AdoptShape(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0));

@@ -67,6 +67,9 @@ struct FloorOptions {
   double roughness_stddev_m = 0.0;
   double cell_size_m = 0.1;  // heightfield spacing (5-10 cm cells, physics.md 9)
   double friction = 0.6;     // floor friction coefficient (concrete-like)
+
+  // False, with the rule broken in *why (when why is not null), if a value is out of range.
+  bool IsValid(std::string* why) const;
 };
 
 struct ArenaLayout {
@@ -89,7 +92,8 @@ struct ArenaBodies {
 
 // Adds floor and obstacles (static bodies, moving ones kinematic, after all the
 // static ones) to the world. `seed` draws the heightfield when the floor is
-// rough; the heightfield data lives in the World.
+// rough; the heightfield data lives in the World. Throws std::invalid_argument
+// for invalid floor options or a moving obstacle without an increasing path.
 ArenaBodies BuildArena(World& world, const ArenaLayout& layout, uint64_t seed);
 
 // Puts every moving obstacle where it is at `t_s`; call before each step

@@ -3,7 +3,21 @@
 #include <cmath>
 #include <sstream>
 
+#include "common/fields.h"
+#include "physics/number_text.h"
+
 namespace wb {
+
+bool WorldOptions::IsValid(std::string* why) const {
+  return Require(dt_s > 0.0, "dt_s must be positive, got " + NumberText(dt_s), why) &&
+         Require(solver_iterations >= 1,
+                 "solver_iterations must be at least 1, got " + std::to_string(solver_iterations), why) &&
+         Require(gravity_mps2 >= 0.0, "gravity_mps2 must not be negative, got " + NumberText(gravity_mps2), why) &&
+         Require(max_linear_speed_mps > 0.0,
+                 "max_linear_speed_mps must be positive, got " + NumberText(max_linear_speed_mps), why) &&
+         Require(max_angular_speed_radps > 0.0,
+                 "max_angular_speed_radps must be positive, got " + NumberText(max_angular_speed_radps), why);
+}
 
 // btDiscreteDynamicsWorld::solveConstraints runs after collision detection, so
 // overriding it is the robust place to edit contact points every step
@@ -22,6 +36,8 @@ class World::HookedWorld : public btDiscreteDynamicsWorld {
 };
 
 World::World(const WorldOptions& options) : options_(options) {
+  std::string why;
+  if (!options_.IsValid(&why)) throw std::invalid_argument("World: " + why);
   collision_configuration_ = std::make_unique<btDefaultCollisionConfiguration>();
   dispatcher_ = std::make_unique<btCollisionDispatcher>(collision_configuration_.get());
   broadphase_ = std::make_unique<btDbvtBroadphase>();

@@ -39,6 +39,9 @@ struct WorldOptions {
   // A body faster than this is treated as exploded (the robot moves at 0.2 m/s).
   double max_linear_speed_mps = 50.0;
   double max_angular_speed_radps = 500.0;
+
+  // False, with the rule broken in *why (when why is not null), if a value is out of range.
+  bool IsValid(std::string* why) const;
 };
 
 // Thrown when the simulation becomes numerically invalid; names tick and body.
@@ -49,6 +52,7 @@ class PhysicsDivergedError : public std::runtime_error {
 
 class World {
  public:
+  // Throws std::invalid_argument for invalid options.
   explicit World(const WorldOptions& options = {});
   ~World();
   World(const World&) = delete;

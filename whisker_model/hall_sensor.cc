@@ -5,17 +5,15 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/fields.h"
+#include "whisker_model/option_checks.h"
+
 namespace wb {
 namespace {
 
 // Digital full scale of the 12-bit two's complement registers (Tlv493d.cpp concatResults).
 constexpr long kInt12Min = -2048;
 constexpr long kInt12Max = 2047;
-
-void ThrowUnlessValid(const char* function, const HallSensorOptions& options) {
-  std::string error;
-  if (!options.IsValid(&error)) throw std::invalid_argument(std::string(function) + ": " + error);
-}
 
 uint64_t StreamIndex(const char* function, int whisker_index) {
   if (whisker_index < 0) {
@@ -36,19 +34,19 @@ int16_t WithLatchedLowNibble(int16_t code, uint16_t low_nibble) {
 
 }  // namespace
 
-bool HallSensorOptions::IsValid(std::string* error) const {
-  const auto fail = [error](const char* message) {
-    if (error != nullptr) *error = message;
-    return false;
-  };
-  if (!(noise_sigma_mT >= 0.0)) return fail("noise_sigma_mT must be >= 0");
-  if (!(linear_range_mT > 0.0)) return fail("linear_range_mT must be > 0");
-  if (!(lsb_mT > 0.0)) return fail("lsb_mT must be > 0");
-  if (!(polarization_scale_sigma >= 0.0)) return fail("polarization_scale_sigma must be >= 0");
-  if (!(sensor_offset_sigma_m >= 0.0)) return fail("sensor_offset_sigma_m must be >= 0");
-  if (!(sensor_tilt_sigma_rad >= 0.0)) return fail("sensor_tilt_sigma_rad must be >= 0");
-  if (!(field_offset_sigma_mT >= 0.0)) return fail("field_offset_sigma_mT must be >= 0");
-  return true;
+bool HallSensorOptions::IsValid(std::string* why) const {
+  return Require(noise_sigma_mT >= 0.0, "noise_sigma_mT must not be negative, got " + NumberText(noise_sigma_mT),
+                 why) &&
+         Require(linear_range_mT > 0.0, "linear_range_mT must be positive, got " + NumberText(linear_range_mT), why) &&
+         Require(lsb_mT > 0.0, "lsb_mT must be positive, got " + NumberText(lsb_mT), why) &&
+         Require(polarization_scale_sigma >= 0.0,
+                 "polarization_scale_sigma must not be negative, got " + NumberText(polarization_scale_sigma), why) &&
+         Require(sensor_offset_sigma_m >= 0.0,
+                 "sensor_offset_sigma_m must not be negative, got " + NumberText(sensor_offset_sigma_m), why) &&
+         Require(sensor_tilt_sigma_rad >= 0.0,
+                 "sensor_tilt_sigma_rad must not be negative, got " + NumberText(sensor_tilt_sigma_rad), why) &&
+         Require(field_offset_sigma_mT >= 0.0,
+                 "field_offset_sigma_mT must not be negative, got " + NumberText(field_offset_sigma_mT), why);
 }
 
 HallUnitVariation DrawHallUnitVariation(uint64_t seed, int whisker_index,

@@ -69,8 +69,8 @@ struct HallSensorOptions {
   // (2 LSB) is an assumption. RM3 zeroes it out with its rest bias (whisker.md 5, step 1).
   double field_offset_sigma_mT = 0.2;
 
-  // False, with a reason in 'error' (if given), when a value is out of range.
-  bool IsValid(std::string* error = nullptr) const;
+  // False, with the rule broken in *why (when why is not null), if a value is out of range.
+  bool IsValid(std::string* why) const;
 };
 
 // The manufacturing spread of unit 'whisker_index', a deterministic function of

@@ -6,7 +6,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/fields.h"
 #include "common/random.h"
+#include "whisker_model/option_checks.h"
 
 namespace wb {
 
@@ -180,7 +182,26 @@ bool SensorFaultInjector::Apply(int64_t stamp_ns, std::array<std::array<int16_t,
   return drop.Uniform01() >= plan_.dropped_frame_fraction;
 }
 
-SensorHealthMonitor::SensorHealthMonitor(const SensorHealthOptions& options) : options_(options) {}
+bool SensorHealthOptions::IsValid(std::string* why) const {
+  return Require(zero_reads_to_fault >= 1,
+                 "zero_reads_to_fault must be at least 1, got " + std::to_string(zero_reads_to_fault), why) &&
+         // One frame cannot repeat: with 1 every reading would be frozen.
+         Require(frozen_frames_to_fault >= 2,
+                 "frozen_frames_to_fault must be at least 2, got " + std::to_string(frozen_frames_to_fault), why) &&
+         Require(implausible_residual_mT > 0.0,
+                 "implausible_residual_mT must be positive, got " + NumberText(implausible_residual_mT), why) &&
+         Require(implausible_frames_to_fault >= 1,
+                 "implausible_frames_to_fault must be at least 1, got " + std::to_string(implausible_frames_to_fault),
+                 why) &&
+         Require(healthy_frames_to_recover >= 1,
+                 "healthy_frames_to_recover must be at least 1, got " + std::to_string(healthy_frames_to_recover),
+                 why) &&
+         Require(clip_lsb >= 1, "clip_lsb must be at least 1, got " + std::to_string(clip_lsb), why);
+}
+
+SensorHealthMonitor::SensorHealthMonitor(const SensorHealthOptions& options) : options_(options) {
+  ThrowUnlessValid(__func__, options_);
+}
 
 SensorHealthMonitor::Verdict SensorHealthMonitor::Observe(int64_t stamp_ns, const std::array<int16_t, 3>& reading) {
   const bool zero = reading[0] == 0 && reading[1] == 0 && reading[2] == 0;

@@ -114,6 +114,9 @@ struct SensorHealthOptions {
   // A declared fault is cleared after this many plausible readings in a row.
   int healthy_frames_to_recover = 100;
   int clip_lsb = 1327;  // 130 mT / 0.098 mT
+
+  // False, with the rule broken in *why (when why is not null), if a value is out of range.
+  bool IsValid(std::string* why) const;
 };
 
 // One unit's health from its readings. Observe() the raw reading first; when
@@ -123,6 +126,7 @@ class SensorHealthMonitor {
  public:
   // kFaulty: a plausible reading excluded because the unit is declared faulty.
   enum class Verdict { kPlausible, kZero, kFrozen, kSaturated, kImplausible, kFaulty };
+  // Throws std::invalid_argument for invalid options.
   explicit SensorHealthMonitor(const SensorHealthOptions& options);
 
   Verdict Observe(int64_t stamp_ns, const std::array<int16_t, 3>& reading_lsb);

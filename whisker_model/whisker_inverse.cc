@@ -6,6 +6,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/fields.h"
+#include "whisker_model/option_checks.h"
+
 namespace wb {
 namespace {
 
@@ -18,11 +21,6 @@ constexpr uint64_t kSweepNoiseSalt = 0xca11b4a7e5eedULL;
 
 // RM3 fast readout refreshes only the upper 8 of 12 bits (whisker.md section 3).
 constexpr double kFastReadoutStepLsb = 16.0;
-
-void ThrowUnlessValid(const char* function, const HallSensorOptions& options) {
-  std::string error;
-  if (!options.IsValid(&error)) throw std::invalid_argument(std::string(function) + ": " + error);
-}
 
 // Mast direction of the tilt vector t = theta (cos phi, sin phi) (whisker.md 5, step 3).
 Eigen::Vector3d MastDirFromTilt(const Eigen::Vector2d& tilt_rad) {
@@ -91,15 +89,35 @@ HallUnitVariation WhiskerCalibration::ToVariation() const {
   return variation;
 }
 
+bool CalibrationSweepOptions::IsValid(std::string* why) const {
+  return Require(max_inclination_rad > 0.0 && max_inclination_rad < 0.5 * kPi,
+                 "max_inclination_rad must be in (0, pi/2), got " + NumberText(max_inclination_rad), why) &&
+         Require(num_inclinations >= 1, "num_inclinations must be at least 1, got " + std::to_string(num_inclinations),
+                 why) &&
+         Require(num_azimuths >= 1, "num_azimuths must be at least 1, got " + std::to_string(num_azimuths), why) &&
+         Require(num_rest_samples >= 0,
+                 "num_rest_samples must not be negative, got " + std::to_string(num_rest_samples), why);
+}
+
+bool WhiskerInverseOptions::IsValid(std::string* why) const {
+  return Require(max_iterations >= 1, "max_iterations must be at least 1, got " + std::to_string(max_iterations),
+                 why) &&
+         Require(step_tolerance_rad >= 0.0,
+                 "step_tolerance_rad must not be negative, got " + NumberText(step_tolerance_rad), why) &&
+         Require(jacobian_step_rad > 0.0, "jacobian_step_rad must be positive, got " + NumberText(jacobian_step_rad),
+                 why) &&
+         Require(max_inclination_rad > 0.0 && max_inclination_rad < kPi,
+                 "max_inclination_rad must be in (0, pi), got " + NumberText(max_inclination_rad), why) &&
+         Require(contact_threshold_sigmas > 0.0,
+                 "contact_threshold_sigmas must be positive, got " + NumberText(contact_threshold_sigmas), why);
+}
+
 std::vector<CalibrationSample> SimulateCalibrationSweep(uint64_t seed, int whisker_index,
                                                         const HallUnitGeometry& geometry,
                                                         const HallSensorOptions& options,
                                                         const CalibrationSweepOptions& sweep) {
   ThrowUnlessValid(__func__, options);
-  if (!(sweep.max_inclination_rad > 0.0 && sweep.max_inclination_rad < 0.5 * kPi) ||
-      sweep.num_inclinations < 1 || sweep.num_azimuths < 1 || sweep.num_rest_samples < 0) {
-    throw std::invalid_argument(std::string(__func__) + ": invalid sweep options");
-  }
+  ThrowUnlessValid(std::string(__func__) + ": sweep", sweep);
   // Same unit as the run (DrawHallUnitVariation throws for a negative index), own noise.
   HallSensor sensor(geometry, DrawHallUnitVariation(seed, whisker_index, options), options,
                     SplitMix64(seed ^ kSweepNoiseSalt), whisker_index);
@@ -194,11 +212,7 @@ WhiskerInverse::WhiskerInverse(const WhiskerCalibration& calibration, const Hall
       options_(options),
       inverse_options_(inverse_options) {
   ThrowUnlessValid(__func__, options_);
-  if (inverse_options_.max_iterations < 1 || !(inverse_options_.jacobian_step_rad > 0.0) ||
-      !(inverse_options_.max_inclination_rad > 0.0 && inverse_options_.max_inclination_rad < kPi) ||
-      !(inverse_options_.contact_threshold_sigmas > 0.0)) {
-    throw std::invalid_argument(std::string(__func__) + ": invalid inverse options");
-  }
+  ThrowUnlessValid(std::string(__func__) + ": inverse_options", inverse_options_);
   // LUT of step 2 on the offset-free field in the whisker frame (what ClosedFormTilt sees).
   HallUnitVariation no_offset = variation_;
   no_offset.field_offset_sensor_mT.setZero();

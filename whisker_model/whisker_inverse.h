@@ -14,6 +14,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "whisker_model/hall_sensor.h"
@@ -61,6 +62,9 @@ struct CalibrationSweepOptions {
   int num_inclinations = 12;
   int num_azimuths = 12;
   int num_rest_samples = 10;
+
+  // False, with the rule broken in *why (when why is not null), if a value is out of range.
+  bool IsValid(std::string* why) const;
 };
 
 // Drives the mast of unit 'whisker_index' through the sweep and reads its sensor, built as
@@ -95,6 +99,9 @@ struct WhiskerInverseOptions {
   // deviations of the reading noise mapped to an angle (contact_threshold_rad()). For a
   // 2-D Gaussian, P(|d| > k sigma) = exp(-k^2 / 2): 4e-6 at k = 5.
   double contact_threshold_sigmas = 5.0;
+
+  // False, with the rule broken in *why (when why is not null), if a value is out of range.
+  bool IsValid(std::string* why) const;
 };
 
 // Inverse model of one unit (whisker.md section 5, steps 1-3).
@@ -115,7 +122,7 @@ class WhiskerInverse {
   };
 
   // 'options' supplies the readout (LSB, noise, fast mode, dipole or cylinder model).
-  // Throws std::invalid_argument for invalid options.
+  // Throws std::invalid_argument for invalid options or inverse options.
   WhiskerInverse(const WhiskerCalibration& calibration, const HallUnitGeometry& geometry,
                  const HallSensorOptions& options, const WhiskerInverseOptions& inverse_options = {});
 

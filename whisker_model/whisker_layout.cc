@@ -2,9 +2,37 @@
 
 #include <cmath>
 
+#include "common/fields.h"
+#include "whisker_model/option_checks.h"
+
 namespace wb {
 
+bool WhiskerLayoutOptions::IsValid(std::string* why) const {
+  if (!Require(mast_length_m > 0.0, "mast_length_m must be positive, got " + NumberText(mast_length_m), why) ||
+      !Require(pitch_m > 0.0, "pitch_m must be positive, got " + NumberText(pitch_m), why)) {
+    return false;
+  }
+  for (size_t k = 0; k + 1 < bottom_array_y_m.size(); ++k) {
+    const double left_m = bottom_array_y_m[k], right_m = bottom_array_y_m[k + 1];
+    if (!Require(left_m > right_m,
+                 "bottom_array_y_m must decrease from left to right, got " + NumberText(left_m) + " then " +
+                     NumberText(right_m),
+                 why)) {
+      return false;
+    }
+  }
+  return Require(bottom_pivot_height_m > 0.0,
+                 "bottom_pivot_height_m must be positive, got " + NumberText(bottom_pivot_height_m), why) &&
+         Require(side_array_y_m > 0.0, "side_array_y_m must be positive, got " + NumberText(side_array_y_m), why) &&
+         Require(side_pivot_height_m > 0.0,
+                 "side_pivot_height_m must be positive, got " + NumberText(side_pivot_height_m), why) &&
+         // From horizontal (pi/2) to straight down (pi), see MakeRm3WhiskerLayout.
+         Require(side_tilt_rad >= 0.5 * M_PI && side_tilt_rad <= M_PI,
+                 "side_tilt_rad must be in [pi/2, pi], got " + NumberText(side_tilt_rad), why);
+}
+
 std::array<WhiskerMount, kNumWhiskers> MakeRm3WhiskerLayout(const WhiskerLayoutOptions& options) {
+  ThrowUnlessValid(__func__, options);
   std::array<WhiskerMount, kNumWhiskers> mounts;
   // Whisker z (rest mast axis) points down for the bottom arrays: a rotation of
   // pi about the robot x axis keeps x along the array.

@@ -9,6 +9,7 @@
 
 #include <Eigen/Geometry>
 #include <array>
+#include <string>
 
 namespace wb {
 
@@ -48,9 +49,12 @@ struct WhiskerLayoutOptions {
   double side_array_y_m = 0.40;
   double side_pivot_height_m = 0.25;
   double side_tilt_rad = 2.15;
+
+  // False, with the rule broken in *why (when why is not null), if a value is out of range.
+  bool IsValid(std::string* why) const;
 };
 
-// The 64 mounts for the given options.
+// The 64 mounts for the given options. Throws std::invalid_argument for invalid options.
 std::array<WhiskerMount, kNumWhiskers> MakeRm3WhiskerLayout(const WhiskerLayoutOptions& options = {});
 
 }  // namespace wb

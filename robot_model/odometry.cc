@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+#include "common/fields.h"
+#include "whisker_model/option_checks.h"
+
 namespace wb {
 
 namespace {
@@ -18,6 +21,34 @@ Eigen::Vector3d GaussianVector(RandomStream& rng, double sigma) {
 }
 }  // namespace
 
+bool OdometryNoiseOptions::IsValid(std::string* why) const {
+  return Require(encoder_noise_rpm >= 0.0, "encoder_noise_rpm must not be negative, got " + NumberText(encoder_noise_rpm),
+                 why) &&
+         Require(gyro_noise_density_radps_sqrt_hz >= 0.0,
+                 "gyro_noise_density_radps_sqrt_hz must not be negative, got " +
+                     NumberText(gyro_noise_density_radps_sqrt_hz),
+                 why) &&
+         Require(gyro_random_walk_radps2_sqrt_hz >= 0.0,
+                 "gyro_random_walk_radps2_sqrt_hz must not be negative, got " +
+                     NumberText(gyro_random_walk_radps2_sqrt_hz),
+                 why) &&
+         Require(gyro_turn_on_bias_radps >= 0.0,
+                 "gyro_turn_on_bias_radps must not be negative, got " + NumberText(gyro_turn_on_bias_radps), why) &&
+         // A scale of 1 - e must stay positive: an error of 1 or more turns the gyro off or around.
+         Require(gyro_scale_error >= 0.0 && gyro_scale_error < 1.0,
+                 "gyro_scale_error must be in [0, 1), got " + NumberText(gyro_scale_error), why) &&
+         Require(accel_noise_density_mps2_sqrt_hz >= 0.0,
+                 "accel_noise_density_mps2_sqrt_hz must not be negative, got " +
+                     NumberText(accel_noise_density_mps2_sqrt_hz),
+                 why) &&
+         Require(accel_random_walk_mps3_sqrt_hz >= 0.0,
+                 "accel_random_walk_mps3_sqrt_hz must not be negative, got " +
+                     NumberText(accel_random_walk_mps3_sqrt_hz),
+                 why) &&
+         Require(accel_turn_on_bias_mps2 >= 0.0,
+                 "accel_turn_on_bias_mps2 must not be negative, got " + NumberText(accel_turn_on_bias_mps2), why);
+}
+
 OdometrySensors::OdometrySensors(uint64_t seed, const OdometryNoiseOptions& noise, const ScrewKinematics& nominal,
                                  const Eigen::Isometry3d& T_world_start)
     : noise_(noise),
@@ -27,6 +58,7 @@ OdometrySensors::OdometrySensors(uint64_t seed, const OdometryNoiseOptions& nois
       gyro_bias_rng_(seed, "imu/gyro/bias"),
       accel_noise_rng_(seed, "imu/accel/noise"),
       accel_bias_rng_(seed, "imu/accel/bias") {
+  ThrowUnlessValid(__func__, noise_);
   gyro_bias_radps_ = GaussianVector(gyro_bias_rng_, noise_.gyro_turn_on_bias_radps);
   accel_bias_mps2_ = GaussianVector(accel_bias_rng_, noise_.accel_turn_on_bias_mps2);
   gyro_scale_ = 1.0 + (gyro_bias_rng_.Uniform01() < 0.5 ? -1.0 : 1.0) * noise_.gyro_scale_error;

@@ -18,6 +18,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
+#include <string>
 
 #include "common/random.h"
 #include "robot_model/kinematics.h"
@@ -43,10 +44,14 @@ struct OdometryNoiseOptions {
   double accel_noise_density_mps2_sqrt_hz = 4e-3;
   double accel_random_walk_mps3_sqrt_hz = 6e-3;
   double accel_turn_on_bias_mps2 = 0.196;
+
+  // False, with the rule broken in *why (when why is not null), if a value is out of range.
+  bool IsValid(std::string* why) const;
 };
 
 class OdometrySensors {
  public:
+  // Throws std::invalid_argument for invalid noise options.
   OdometrySensors(uint64_t seed, const OdometryNoiseOptions& noise, const ScrewKinematics& nominal,
                   const Eigen::Isometry3d& T_world_start);
 

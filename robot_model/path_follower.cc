@@ -3,11 +3,24 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/fields.h"
+#include "whisker_model/option_checks.h"
+
 namespace wb {
+
+bool FollowerOptions::IsValid(std::string* why) const {
+  return Require(position_gain_per_s >= 0.0,
+                 "position_gain_per_s must not be negative, got " + NumberText(position_gain_per_s), why) &&
+         Require(yaw_gain_per_s >= 0.0, "yaw_gain_per_s must not be negative, got " + NumberText(yaw_gain_per_s), why) &&
+         Require(max_speed_mps > 0.0, "max_speed_mps must be positive, got " + NumberText(max_speed_mps), why) &&
+         Require(max_yaw_rate_radps > 0.0, "max_yaw_rate_radps must be positive, got " + NumberText(max_yaw_rate_radps),
+                 why);
+}
 
 double WrapAngle(double angle_rad) { return std::remainder(angle_rad, 2.0 * M_PI); }
 
 Twist2 FollowTrack(const TrackSample& reference, const Pose2& actual, const FollowerOptions& options) {
+  ThrowUnlessValid(__func__, options);
   const double c = std::cos(actual.yaw_rad), s = std::sin(actual.yaw_rad);
   const double ex_world = reference.pose.x_m - actual.x_m;
   const double ey_world = reference.pose.y_m - actual.y_m;

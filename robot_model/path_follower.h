@@ -6,6 +6,8 @@
 // ground truth, like a tele-operator standing beside the field: the track is
 // what the robot really drives, and odometry drifts away from it.
 
+#include <string>
+
 #include "robot_model/kinematics.h"
 #include "robot_model/tracks.h"
 
@@ -16,10 +18,15 @@ struct FollowerOptions {
   double yaw_gain_per_s = 2.0;
   double max_speed_mps = 0.35;     // the screws' useful range at 30 deg helix (about 75 RPM)
   double max_yaw_rate_radps = 0.8;
+
+  // False, with the rule broken in *why (when why is not null), if a value is out of range.
+  bool IsValid(std::string* why) const;
 };
 
 double WrapAngle(double angle_rad);
 
+// The command towards `reference` from `actual`. Throws std::invalid_argument
+// for invalid options.
 Twist2 FollowTrack(const TrackSample& reference, const Pose2& actual, const FollowerOptions& options);
 
 }  // namespace wb

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/fields.h"
 #include "common/random.h"
+#include "whisker_model/option_checks.h"
 
 namespace wb {
 
@@ -60,6 +62,31 @@ void RatesPerProgress(const TrackPiece& p, double* vx_per, double* wz_per) {
       break;
     case Kind::kTurn: *vx_per = 0.0; *wz_per = p.angle_rad > 0 ? 1.0 : -1.0; break;
   }
+}
+
+// All pieces of the track with the loop (or random element) each belongs to.
+std::vector<std::pair<TrackPiece, int>> LoopedPieces(const TrackOptions& options) {
+  std::vector<std::pair<TrackPiece, int>> pieces;
+  if (options.name == "spin") {
+    for (int loop = 0; loop < options.loops; ++loop) {
+      const double turns = 2.0 + (loop == 0 ? options.spin_warmup_turns : 0);
+      pieces.push_back({{Kind::kTurn, 0.0, 0.0, 2.0 * M_PI * turns, false}, loop});
+    }
+  } else if (options.name == "random") {
+    RandomStream rng(options.seed, "track/random");
+    const std::array<const char*, 3> elements = {"circle", "u_shape", "eight"};
+    for (int loop = 0; loop < options.loops; ++loop) {
+      std::vector<TrackPiece> element = LoopPieces(elements[rng.NextU64() % elements.size()]);
+      if (rng.Uniform01() < 0.5) element = Retrace(element);
+      for (const TrackPiece& p : element) pieces.push_back({p, loop});
+    }
+  } else {
+    const std::vector<TrackPiece> loop_pieces = LoopPieces(options.name);
+    for (int loop = 0; loop < options.loops; ++loop) {
+      for (const TrackPiece& p : loop_pieces) pieces.push_back({p, loop});
+    }
+  }
+  return pieces;
 }
 
 }  // namespace
@@ -145,53 +172,42 @@ double Track::Segment::TimeAt(double progress) const {
   return t0_s + hi;
 }
 
-Track MakeTrack(const TrackOptions& options) {
+bool TrackOptions::IsValid(std::string* why) const {
   const auto& names = TrackNames();
-  if (std::find(names.begin(), names.end(), options.name) == names.end()) {
-    std::string list;
-    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-    throw std::invalid_argument("unknown track '" + options.name + "': expected one of " + list);
-  }
-  if (options.spin_warmup_turns < 0) {
-    throw std::invalid_argument("spin warm-up turns must not be negative, got " +
-                                std::to_string(options.spin_warmup_turns));
-  }
-  if (options.loops < 1) {
-    throw std::invalid_argument("loops must be at least 1, got " + std::to_string(options.loops));
-  }
+  std::string list;
+  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+  const bool finite_start = !start || (std::isfinite(start->x_m) && std::isfinite(start->y_m) &&
+                                       std::isfinite(start->yaw_rad));
+  return Require(std::find(names.begin(), names.end(), name) != names.end(),
+                 "unknown track '" + name + "': expected one of " + list, why) &&
+         Require(loops >= 1, "loops must be at least 1, got " + std::to_string(loops), why) &&
+         Require(speed_mps > 0.0, "speed_mps must be positive, got " + NumberText(speed_mps), why) &&
+         Require(spin_rate_radps > 0.0, "spin_rate_radps must be positive, got " + NumberText(spin_rate_radps), why) &&
+         Require(accel_mps2 > 0.0, "accel_mps2 must be positive, got " + NumberText(accel_mps2), why) &&
+         Require(spin_accel_radps2 > 0.0, "spin_accel_radps2 must be positive, got " + NumberText(spin_accel_radps2),
+                 why) &&
+         Require(settle_s >= 0.0, "settle_s must not be negative, got " + NumberText(settle_s), why) &&
+         Require(spin_warmup_turns >= 0,
+                 "spin_warmup_turns must not be negative, got " + std::to_string(spin_warmup_turns), why) &&
+         Require(finite_start, "start must be a finite pose", why);
+}
+
+Track MakeTrack(const TrackOptions& options) {
+  ThrowUnlessValid(__func__, options);
   Track track;
   track.name_ = options.name;
   track.loops_ = options.loops;
   track.start_ = options.start ? *options.start : options.name == "line" ? Pose2{0.0, 1.02, 0.0} : Pose2{};
+  track.AddSegments(LoopedPieces(options), options);
+  track.FindLoopStarts();
+  return track;
+}
 
-  // All pieces with the loop (or random element) they belong to.
-  std::vector<std::pair<TrackPiece, int>> pieces;
-  if (options.name == "spin") {
-    for (int loop = 0; loop < options.loops; ++loop) {
-      const double turns = 2.0 + (loop == 0 ? options.spin_warmup_turns : 0);
-      pieces.push_back({{Kind::kTurn, 0.0, 0.0, 2.0 * M_PI * turns, false}, loop});
-    }
-  } else if (options.name == "random") {
-    RandomStream rng(options.seed, "track/random");
-    const std::array<const char*, 3> elements = {"circle", "u_shape", "eight"};
-    for (int loop = 0; loop < options.loops; ++loop) {
-      std::vector<TrackPiece> element = LoopPieces(elements[rng.NextU64() % elements.size()]);
-      if (rng.Uniform01() < 0.5) element = Retrace(element);
-      for (const TrackPiece& p : element) pieces.push_back({p, loop});
-    }
-  } else {
-    const std::vector<TrackPiece> loop_pieces = LoopPieces(options.name);
-    for (int loop = 0; loop < options.loops; ++loop) {
-      for (const TrackPiece& p : loop_pieces) pieces.push_back({p, loop});
-    }
-  }
-
-  // Group into segments: a new one wherever the robot must stop (direction
-  // reversal, or a change between driving and turning on the spot).
+void Track::AddSegments(const std::vector<std::pair<TrackPiece, int>>& pieces, const TrackOptions& options) {
   double t = options.settle_s;
-  Pose2 pose = track.start_;
+  Pose2 pose = start_;
   for (size_t i = 0; i < pieces.size();) {
-    Track::Segment seg;
+    Segment seg;
     seg.turn = pieces[i].first.kind == Kind::kTurn;
     seg.peak_rate = seg.turn ? options.spin_rate_radps : options.speed_mps;
     seg.accel = seg.turn ? options.spin_accel_radps2 : options.accel_mps2;
@@ -211,22 +227,23 @@ Track MakeTrack(const TrackOptions& options) {
     seg.duration_s = seg.total >= seg.peak_rate * t_ramp ? seg.total / seg.peak_rate + t_ramp
                                                           : 2.0 * std::sqrt(seg.total / seg.accel);
     t += seg.duration_s;
-    if (!seg.turn) track.length_m_ += seg.total;
-    track.segments_.push_back(std::move(seg));
+    if (!seg.turn) length_m_ += seg.total;
+    segments_.push_back(std::move(seg));
   }
-  track.duration_s_ = t + options.settle_s;
+  duration_s_ = t + options.settle_s;
+}
 
-  track.loop_start_s_.assign(static_cast<size_t>(options.loops), 0.0);
+void Track::FindLoopStarts() {
+  loop_start_s_.assign(static_cast<size_t>(loops_), 0.0);
   int next_loop = 0;
-  for (const Track::Segment& seg : track.segments_) {
+  for (const Segment& seg : segments_) {
     for (size_t k = 0; k < seg.pieces.size(); ++k) {
       if (seg.piece_loop[k] == next_loop) {
-        track.loop_start_s_[static_cast<size_t>(next_loop)] = next_loop == 0 ? 0.0 : seg.TimeAt(seg.piece_start[k]);
+        loop_start_s_[static_cast<size_t>(next_loop)] = next_loop == 0 ? 0.0 : seg.TimeAt(seg.piece_start[k]);
         ++next_loop;
       }
     }
   }
-  return track;
 }
 
 double Track::TimeAfterTurning_s(double turned_rad) const {

@@ -25,6 +25,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace wb {
@@ -67,6 +68,9 @@ struct TrackOptions {
   // Where the track begins, in the world frame; unset: the track's own start
   // (the common start, or (0, 1.02) for the line). Calibration spins use it.
   std::optional<Pose2> start;
+
+  // False, with the rule broken in *why (when why is not null), if a value is out of range.
+  bool IsValid(std::string* why) const;
 };
 
 // A reference sample: pose, its time derivative in the robot frame, and the
@@ -106,6 +110,13 @@ class Track {
     double ProgressAt(double tau_s, double* rate) const;
     double TimeAt(double progress) const;
   };
+  // Groups the pieces (each with the loop it belongs to) into segments from
+  // the start pose: a new one wherever the robot must stop (direction
+  // reversal, or a change between driving and turning on the spot). Sets the
+  // duration and the length.
+  void AddSegments(const std::vector<std::pair<TrackPiece, int>>& pieces, const TrackOptions& options);
+  // The start time of every loop, from the segments.
+  void FindLoopStarts();
   std::string name_;
   Pose2 start_;
   int loops_ = 0;
@@ -115,7 +126,7 @@ class Track {
   std::vector<double> loop_start_s_;
 };
 
-// Throws std::invalid_argument for an unknown name or loops < 1.
+// Throws std::invalid_argument for invalid options.
 Track MakeTrack(const TrackOptions& options);
 const std::vector<std::string>& TrackNames();
 

@@ -1,0 +1,147 @@
+// The rules of TrackOptions, OdometryNoiseOptions and FollowerOptions, one
+// test each, and the entry points that check them.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+#include "robot_model/odometry.h"
+#include "robot_model/path_follower.h"
+#include "robot_model/tracks.h"
+
+namespace wb {
+namespace {
+
+// One rule: its name, IsValid's message for default options with the rule
+// broken, and the message expected.
+struct BrokenRule {
+  std::string name;
+  std::function<std::string()> why_invalid;
+  std::string why;
+};
+
+template <class Options>
+BrokenRule Broken(std::string name, void (*spoil)(Options*), std::string why) {
+  return {std::move(name),
+          [spoil] {
+            Options options;
+            spoil(&options);
+            std::string message = "valid";
+            options.IsValid(&message);
+            return message;
+          },
+          std::move(why)};
+}
+
+class RuleTest : public testing::TestWithParam<BrokenRule> {};
+
+TEST_P(RuleTest, BrokenItNamesTheFieldAndWhatIsExpected) { EXPECT_EQ(GetParam().why_invalid(), GetParam().why); }
+
+std::string RuleName(const testing::TestParamInfo<BrokenRule>& info) { return info.param.name; }
+
+INSTANTIATE_TEST_SUITE_P(
+    TrackOptions, RuleTest,
+    testing::Values(
+        Broken<TrackOptions>("NameMustBeATrack", [](TrackOptions* o) { o->name = "zigzag"; },
+                             "unknown track 'zigzag': expected one of line, circle, u_shape, eight, random, spin"),
+        Broken<TrackOptions>("LoopsNeedsAtLeastOne", [](TrackOptions* o) { o->loops = 0; },
+                             "loops must be at least 1, got 0"),
+        Broken<TrackOptions>("SpeedMustBePositive", [](TrackOptions* o) { o->speed_mps = 0.0; },
+                             "speed_mps must be positive, got 0"),
+        Broken<TrackOptions>("SpinRateMustBePositive", [](TrackOptions* o) { o->spin_rate_radps = -0.3; },
+                             "spin_rate_radps must be positive, got -0.3"),
+        Broken<TrackOptions>("AccelerationMustBePositive", [](TrackOptions* o) { o->accel_mps2 = 0.0; },
+                             "accel_mps2 must be positive, got 0"),
+        Broken<TrackOptions>("SpinAccelerationMustBePositive", [](TrackOptions* o) { o->spin_accel_radps2 = 0.0; },
+                             "spin_accel_radps2 must be positive, got 0"),
+        Broken<TrackOptions>("SettleTimeMustNotBeNegative", [](TrackOptions* o) { o->settle_s = -2.0; },
+                             "settle_s must not be negative, got -2"),
+        Broken<TrackOptions>("WarmUpTurnsMustNotBeNegative", [](TrackOptions* o) { o->spin_warmup_turns = -1; },
+                             "spin_warmup_turns must not be negative, got -1"),
+        Broken<TrackOptions>("StartMustBeFinite", [](TrackOptions* o) { o->start = Pose2{0.0, NAN, 0.0}; },
+                             "start must be a finite pose")),
+    RuleName);
+
+INSTANTIATE_TEST_SUITE_P(
+    OdometryNoiseOptions, RuleTest,
+    testing::Values(
+        Broken<OdometryNoiseOptions>("EncoderNoiseMustNotBeNegative",
+                                     [](OdometryNoiseOptions* o) { o->encoder_noise_rpm = -0.5; },
+                                     "encoder_noise_rpm must not be negative, got -0.5"),
+        Broken<OdometryNoiseOptions>("GyroNoiseMustNotBeNegative",
+                                     [](OdometryNoiseOptions* o) { o->gyro_noise_density_radps_sqrt_hz = -1.0; },
+                                     "gyro_noise_density_radps_sqrt_hz must not be negative, got -1"),
+        Broken<OdometryNoiseOptions>("GyroRandomWalkMustNotBeNegative",
+                                     [](OdometryNoiseOptions* o) { o->gyro_random_walk_radps2_sqrt_hz = -1.0; },
+                                     "gyro_random_walk_radps2_sqrt_hz must not be negative, got -1"),
+        Broken<OdometryNoiseOptions>("GyroBiasMustNotBeNegative",
+                                     [](OdometryNoiseOptions* o) { o->gyro_turn_on_bias_radps = -1.0; },
+                                     "gyro_turn_on_bias_radps must not be negative, got -1"),
+        Broken<OdometryNoiseOptions>("GyroScaleErrorStaysBelowOne",
+                                     [](OdometryNoiseOptions* o) { o->gyro_scale_error = 1.0; },
+                                     "gyro_scale_error must be in [0, 1), got 1"),
+        Broken<OdometryNoiseOptions>("AccelNoiseMustNotBeNegative",
+                                     [](OdometryNoiseOptions* o) { o->accel_noise_density_mps2_sqrt_hz = -1.0; },
+                                     "accel_noise_density_mps2_sqrt_hz must not be negative, got -1"),
+        Broken<OdometryNoiseOptions>("AccelRandomWalkMustNotBeNegative",
+                                     [](OdometryNoiseOptions* o) { o->accel_random_walk_mps3_sqrt_hz = -1.0; },
+                                     "accel_random_walk_mps3_sqrt_hz must not be negative, got -1"),
+        Broken<OdometryNoiseOptions>("AccelBiasMustNotBeNegative",
+                                     [](OdometryNoiseOptions* o) { o->accel_turn_on_bias_mps2 = -1.0; },
+                                     "accel_turn_on_bias_mps2 must not be negative, got -1")),
+    RuleName);
+
+INSTANTIATE_TEST_SUITE_P(
+    FollowerOptions, RuleTest,
+    testing::Values(
+        Broken<FollowerOptions>("PositionGainMustNotBeNegative",
+                                [](FollowerOptions* o) { o->position_gain_per_s = -1.5; },
+                                "position_gain_per_s must not be negative, got -1.5"),
+        Broken<FollowerOptions>("YawGainMustNotBeNegative", [](FollowerOptions* o) { o->yaw_gain_per_s = -2.0; },
+                                "yaw_gain_per_s must not be negative, got -2"),
+        Broken<FollowerOptions>("SpeedLimitMustBePositive", [](FollowerOptions* o) { o->max_speed_mps = 0.0; },
+                                "max_speed_mps must be positive, got 0"),
+        Broken<FollowerOptions>("YawRateLimitMustBePositive", [](FollowerOptions* o) { o->max_yaw_rate_radps = 0.0; },
+                                "max_yaw_rate_radps must be positive, got 0")),
+    RuleName);
+
+TEST(RobotModelOptions, DefaultsAndEveryNamedTrackAreValid) {
+  std::string why;
+  EXPECT_TRUE(OdometryNoiseOptions{}.IsValid(&why)) << why;
+  EXPECT_TRUE(FollowerOptions{}.IsValid(&why)) << why;
+  for (const std::string& name : TrackNames()) {
+    TrackOptions options;
+    options.name = name;
+    EXPECT_TRUE(options.IsValid(&why)) << name << ": " << why;
+  }
+}
+
+// The message `call` throws as std::invalid_argument, or "no throw".
+std::string InvalidArgumentOf(const std::function<void()>& call) {
+  try {
+    call();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "no throw";
+}
+
+TEST(RobotModelOptions, EntryPointsRejectInvalidOptionsWithTheRule) {
+  TrackOptions track;
+  track.loops = 0;
+  EXPECT_EQ(InvalidArgumentOf([&] { MakeTrack(track); }), "MakeTrack: loops must be at least 1, got 0");
+  OdometryNoiseOptions noise;
+  noise.gyro_scale_error = -0.015;
+  EXPECT_EQ(InvalidArgumentOf([&] { OdometrySensors(1, noise, ScrewKinematics{}, Eigen::Isometry3d::Identity()); }),
+            "OdometrySensors: gyro_scale_error must be in [0, 1), got -0.015");
+  FollowerOptions follower;
+  follower.max_speed_mps = -0.35;
+  EXPECT_EQ(InvalidArgumentOf([&] { FollowTrack(TrackSample{}, Pose2{}, follower); }),
+            "FollowTrack: max_speed_mps must be positive, got -0.35");
+}
+
+}  // namespace
+}  // namespace wb

@@ -8,8 +8,8 @@
 #include <stdexcept>
 
 #include "common/fields.h"
+#include "common/option_rules.h"
 #include "common/random.h"
-#include "physics/number_text.h"
 #include "physics/world.h"
 
 namespace wb {
@@ -130,8 +130,7 @@ btTransform MovingObstaclePose(const MovingObstacle& o, double t_s) {
 }  // namespace
 
 ArenaBodies BuildArena(World& world, const ArenaLayout& layout, uint64_t seed) {
-  std::string why;
-  if (!layout.floor.IsValid(&why)) throw std::invalid_argument("BuildArena: floor: " + why);
+  ThrowUnlessValid("BuildArena: floor", layout.floor);
   const int mask = kGroupRobot | kGroupWhisker;
   if (layout.floor.roughness_stddev_m <= 0.0) {
     auto* plane = world.AdoptShape(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0));

@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "common/fields.h"
-#include "physics/number_text.h"
+#include "common/option_rules.h"
 
 namespace wb {
 
@@ -36,8 +36,7 @@ class World::HookedWorld : public btDiscreteDynamicsWorld {
 };
 
 World::World(const WorldOptions& options) : options_(options) {
-  std::string why;
-  if (!options_.IsValid(&why)) throw std::invalid_argument("World: " + why);
+  ThrowUnlessValid("World", options_);
   collision_configuration_ = std::make_unique<btDefaultCollisionConfiguration>();
   dispatcher_ = std::make_unique<btCollisionDispatcher>(collision_configuration_.get());
   broadphase_ = std::make_unique<btDbvtBroadphase>();

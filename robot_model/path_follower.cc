@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "common/fields.h"
-#include "whisker_model/option_checks.h"
+#include "common/option_rules.h"
 
 namespace wb {
 

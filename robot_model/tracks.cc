@@ -6,8 +6,8 @@
 #include <stdexcept>
 
 #include "common/fields.h"
+#include "common/option_rules.h"
 #include "common/random.h"
-#include "whisker_model/option_checks.h"
 
 namespace wb {
 

@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "common/fields.h"
-#include "whisker_model/option_checks.h"
+#include "common/option_rules.h"
 
 namespace wb {
 namespace {

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "common/fields.h"
-#include "whisker_model/option_checks.h"
+#include "common/option_rules.h"
 
 namespace wb {
 namespace {

@@ -4,43 +4,19 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <functional>
-#include <stdexcept>
 #include <string>
 
 #include "robot_model/odometry.h"
 #include "robot_model/path_follower.h"
 #include "robot_model/tracks.h"
+#include "tests/common/broken_rule.h"
 
 namespace wb {
 namespace {
 
-// One rule: its name, IsValid's message for default options with the rule
-// broken, and the message expected.
-struct BrokenRule {
-  std::string name;
-  std::function<std::string()> why_invalid;
-  std::string why;
-};
-
-template <class Options>
-BrokenRule Broken(std::string name, void (*spoil)(Options*), std::string why) {
-  return {std::move(name),
-          [spoil] {
-            Options options;
-            spoil(&options);
-            std::string message = "valid";
-            options.IsValid(&message);
-            return message;
-          },
-          std::move(why)};
-}
-
 class RuleTest : public testing::TestWithParam<BrokenRule> {};
 
 TEST_P(RuleTest, BrokenItNamesTheFieldAndWhatIsExpected) { EXPECT_EQ(GetParam().why_invalid(), GetParam().why); }
-
-std::string RuleName(const testing::TestParamInfo<BrokenRule>& info) { return info.param.name; }
 
 INSTANTIATE_TEST_SUITE_P(
     TrackOptions, RuleTest,
@@ -117,16 +93,6 @@ TEST(RobotModelOptions, DefaultsAndEveryNamedTrackAreValid) {
     options.name = name;
     EXPECT_TRUE(options.IsValid(&why)) << name << ": " << why;
   }
-}
-
-// The message `call` throws as std::invalid_argument, or "no throw".
-std::string InvalidArgumentOf(const std::function<void()>& call) {
-  try {
-    call();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "no throw";
 }
 
 TEST(RobotModelOptions, EntryPointsRejectInvalidOptionsWithTheRule) {

@@ -4,10 +4,9 @@
 
 #include <gtest/gtest.h>
 
-#include <functional>
-#include <stdexcept>
 #include <string>
 
+#include "tests/common/broken_rule.h"
 #include "whisker_model/hall_sensor.h"
 #include "whisker_model/sensor_faults.h"
 #include "whisker_model/whisker_inverse.h"
@@ -16,32 +15,9 @@
 namespace wb {
 namespace {
 
-// One rule: its name, IsValid's message for default options with the rule
-// broken, and the message expected.
-struct BrokenRule {
-  std::string name;
-  std::function<std::string()> why_invalid;
-  std::string why;
-};
-
-template <class Options>
-BrokenRule Broken(std::string name, void (*spoil)(Options*), std::string why) {
-  return {std::move(name),
-          [spoil] {
-            Options options;
-            spoil(&options);
-            std::string message = "valid";
-            options.IsValid(&message);
-            return message;
-          },
-          std::move(why)};
-}
-
 class RuleTest : public testing::TestWithParam<BrokenRule> {};
 
 TEST_P(RuleTest, BrokenItNamesTheFieldAndWhatIsExpected) { EXPECT_EQ(GetParam().why_invalid(), GetParam().why); }
-
-std::string RuleName(const testing::TestParamInfo<BrokenRule>& info) { return info.param.name; }
 
 INSTANTIATE_TEST_SUITE_P(
     HallSensorOptions, RuleTest,
@@ -161,16 +137,6 @@ TEST(WhiskerModelOptions, DefaultsAndTheReplaysHealthOptionsAreValid) {
   fast.detect_frozen = false;
   fast.implausible_residual_mT *= 2.0;
   EXPECT_TRUE(fast.IsValid(&why)) << why;
-}
-
-// The message `call` throws as std::invalid_argument, or "no throw".
-std::string InvalidArgumentOf(const std::function<void()>& call) {
-  try {
-    call();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "no throw";
 }
 
 TEST(WhiskerModelOptions, EntryPointsRejectInvalidOptionsWithTheRule) {

@@ -1,7 +1,7 @@
 #pragma once
 
-// What the rules of the options structs (their IsValid) and the entry points
-// that check them share, here and in robot_model/ and simulator/.
+// What the rules of options structs (their IsValid, written with Require of
+// common/fields.h) and the entry points that check them share.
 
 #include <sstream>
 #include <stdexcept>

@@ -21,6 +21,7 @@
 
 #include <array>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "physics/world.h"
@@ -68,12 +69,16 @@ struct Rm3Options {
   double motor_time_constant_s = 0.05;
   MastOptions mast;
   WhiskerLayoutOptions layout;
+
+  // False, with the rule broken in *why (when why is not null), if a value or a part is out of range.
+  bool IsValid(std::string* why) const;
 };
 
 class Rm3Robot {
  public:
   // Builds chassis, screws and masts in `world` at the given base_link pose
   // (base_link: on the ground below the chassis centre, x forward, z up).
+  // Throws std::invalid_argument for invalid options.
   Rm3Robot(World& world, const Rm3Options& options, const Eigen::Isometry3d& T_world_robot);
   Rm3Robot(const Rm3Robot&) = delete;
   Rm3Robot& operator=(const Rm3Robot&) = delete;

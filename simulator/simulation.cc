@@ -5,6 +5,9 @@
 #include <stdexcept>
 #include <vector>
 
+#include "common/fields.h"
+#include "common/option_rules.h"
+
 namespace wb {
 
 namespace {
@@ -24,135 +27,201 @@ int TicksPerFrame(const SimulationOptions& options) {
   return static_cast<int>(std::lround(1.0 / (options.sensor_rate_hz * options.world.dt_s)));
 }
 
-}  // namespace
-
-void ValidateSimulationOptions(const SimulationOptions& options) {
-  if (!(options.sensor_rate_hz > 0.0) || !(options.world.dt_s > 0.0)) {
-    throw std::invalid_argument("sensor rate and physics time step must be positive");
+// The mast faults: mechanical kinds only, and no dropped frames.
+bool MastFaultsAreValid(const SensorFaultPlan& mast_faults, std::string* why) {
+  if (!Require(mast_faults.dropped_frame_fraction == 0.0,
+               "mast_faults: dropped frames are a replay fault (--faults), not a mast fault", why)) {
+    return false;
   }
-  const double ratio = 1.0 / (options.sensor_rate_hz * options.world.dt_s);
-  if (ratio < 1.0 || std::abs(ratio - std::round(ratio)) > 1e-9) {
-    throw std::invalid_argument("sensor rate " + std::to_string(options.sensor_rate_hz) +
-                                " Hz must divide the physics rate " + std::to_string(1.0 / options.world.dt_s) +
-                                " Hz (e.g. 100, 50, 20 or 10 Hz)");
-  }
-  std::string error;
-  if (options.max_duration_s < 0.0) throw std::invalid_argument("max duration must not be negative");
-  if (!options.hall.IsValid(&error)) throw std::invalid_argument("hall sensor options: " + error);
-  MakeTrack(options.track);  // throws for an unknown track or loops < 1
-  if (options.mast_faults.dropped_frame_fraction != 0.0) {
-    throw std::invalid_argument("mast faults: dropped frames are a replay fault (--faults), not a mast fault");
-  }
-  for (const SensorFault& f : options.mast_faults.faults) {
-    if (!IsMechanical(f.kind)) {
-      throw std::invalid_argument("mast faults: '" + SensorFaultKindName(f.kind) +
-                                  "' is a fault of the Hall unit; expected broken or stuck (unit faults are injected "
-                                  "at replay with --faults)");
+  for (const SensorFault& f : mast_faults.faults) {
+    if (!Require(IsMechanical(f.kind),
+                 "mast_faults: '" + SensorFaultKindName(f.kind) +
+                     "' is a fault of the Hall unit; expected broken or stuck (unit faults are injected at replay "
+                     "with --faults)",
+                 why)) {
+      return false;
     }
   }
+  return true;
 }
+
+// The world, arena, robot and sensors of one run, built in this order (the
+// order of Bullet's bodies is part of the result), and what a frame does with them.
+class Run {
+ public:
+  Run(const SimulationOptions& options, const Track& track)
+      : options_(options),
+        world_(options.world),
+        arena_(BuildArena(world_, options.arena, options.seed)),
+        robot_(world_, options.robot, PoseToIsometry(track.start())),
+        odometry_(options.seed, options.odometry, options.robot.kinematics, PoseToIsometry(track.start())),
+        mast_fault_applied_(options.mast_faults.faults.size(), false) {
+    hall_.reserve(kNumWhiskers);
+    for (int w = 0; w < kNumWhiskers; ++w) {
+      hall_.emplace_back(options.hall_geometry, DrawHallUnitVariation(options.seed, w, options.hall), options.hall,
+                         options.seed, w);
+    }
+  }
+
+  const World& world() const { return world_; }
+  int NumActiveWhiskers() const { return robot_.NumActiveWhiskers(); }
+
+  // Breaks or seizes the masts whose fault starts by `t_s`.
+  void ApplyDueMastFaults(double t_s) {
+    for (size_t i = 0; i < options_.mast_faults.faults.size(); ++i) {
+      const SensorFault& fault = options_.mast_faults.faults[i];
+      if (!mast_fault_applied_[i] && t_s >= fault.start_s) {
+        robot_.ApplyMastFault(world_, fault.target, fault.kind);
+        mast_fault_applied_[i] = true;
+      }
+    }
+  }
+
+  // The sensor frame at the current tick, `t_s`; the first frame has no acceleration.
+  SimFrame Sense(int64_t frame_index, double frame_dt_s, double t_s) {
+    robot_.UpdateWhiskerActivity(world_);
+    SimFrame frame;
+    frame.stamp_ns = world_.tick() * static_cast<int64_t>(std::llround(options_.world.dt_s * 1e9));
+    frame.T_world_robot = robot_.T_world_robot();
+    frame.v_robot_mps = robot_.v_robot_mps();
+    frame.w_robot_radps = robot_.w_robot_radps();
+    const Eigen::Matrix3d R_world_robot = frame.T_world_robot.linear();
+    const Eigen::Vector3d v_world = R_world_robot * frame.v_robot_mps;
+    const Eigen::Vector3d a_world = frame_index == 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d((v_world - previous_v_world_) / frame_dt_s);
+    previous_v_world_ = v_world;
+    const Eigen::Vector3d specific_force_robot =
+        R_world_robot.transpose() * (a_world - Eigen::Vector3d(0, 0, -options_.world.gravity_mps2));
+    frame.screw_cmd_radps = robot_.screw_command_radps();
+    frame.screw_angle_rad = robot_.screw_angle_rad();
+    const bool standing_still = t_s < options_.track.settle_s;
+    odometry_.Update(frame_dt_s, robot_.screw_speed_radps(), frame.w_robot_radps, specific_force_robot, standing_still,
+                     &frame);
+    frame.in_contact = robot_.WhiskerContacts(world_.bullet());
+    ReadWhiskers(&frame);
+    return frame;
+  }
+
+  // Control at the sensor rate towards `reference`, then physics until the next frame.
+  void ControlAndStep(const TrackSample& reference, const SimFrame& frame, int ticks_per_frame) {
+    const Twist2 command = FollowTrack(reference, IsometryToPose(frame.T_world_robot), options_.follower);
+    std::array<double, kNumScrews> screw_radps = InverseKinematics(options_.robot.kinematics, command);
+    // RM3 motors take integer RPM goals (robominer_msgs MotorModuleCommand).
+    for (double& w : screw_radps) w = std::round(w * 60.0 / (2.0 * M_PI)) * 2.0 * M_PI / 60.0;
+    robot_.SetScrewCommand(screw_radps);
+    for (int k = 0; k < ticks_per_frame; ++k) {
+      robot_.UpdateMotors(options_.world.dt_s);
+      MoveObstacles(options_.arena, arena_, world_.time_s() + options_.world.dt_s);
+      world_.Step();
+    }
+  }
+
+ private:
+  // Hall readings, tips and deflections of every mast.
+  void ReadWhiskers(SimFrame* frame) {
+    for (int w = 0; w < kNumWhiskers; ++w) {
+      const WhiskerMast& mast = robot_.mast(w);
+      const Eigen::Vector3d u = mast.MastDirWhisker();
+      const WhiskerMount& mount = robot_.mounts()[static_cast<size_t>(w)];
+      frame->hall_lsb[static_cast<size_t>(w)] = hall_[static_cast<size_t>(w)].Read(u);
+      frame->tip_robot_m[static_cast<size_t>(w)] = mount.T_robot_whisker * (mount.mast_length_m * u);
+      frame->deflection_rad[static_cast<size_t>(w)] = mast.DeflectionRad();
+    }
+  }
+
+  const SimulationOptions& options_;
+  World world_;
+  const ArenaBodies arena_;
+  Rm3Robot robot_;
+  OdometrySensors odometry_;
+  std::vector<HallSensor> hall_;
+  std::vector<bool> mast_fault_applied_;
+  Eigen::Vector3d previous_v_world_ = Eigen::Vector3d::Zero();
+};
+
+// What SimulationStats gathers over the frames.
+class StatsGatherer {
+ public:
+  // One frame, with the reference at its time and the masts then solved.
+  void Add(const SimFrame& frame, const TrackSample& reference, int active_whiskers) {
+    active_sum_ += active_whiskers;
+    if (reference.loop != current_loop_) {
+      stats_.odom_rmse_at_loop_end_m.push_back(std::sqrt(odom_squared_error_sum_ / static_cast<double>(stats_.frames)));
+      current_loop_ = reference.loop;
+    }
+    odom_squared_error_sum_ +=
+        (frame.T_world_robot.translation() - frame.T_odom_robot.translation()).head<2>().squaredNorm();
+    stats_.max_track_error_m =
+        std::max(stats_.max_track_error_m, std::hypot(reference.pose.x_m - frame.T_world_robot.translation().x(),
+                                                      reference.pose.y_m - frame.T_world_robot.translation().y()));
+    ++stats_.frames;
+  }
+
+  SimulationStats Finish(const World& world) {
+    stats_.odom_rmse_at_loop_end_m.push_back(std::sqrt(odom_squared_error_sum_ / static_cast<double>(stats_.frames)));
+    stats_.physics_ticks = world.tick();
+    stats_.simulated_s = world.time_s();
+    stats_.mean_active_whiskers = active_sum_ / static_cast<double>(stats_.frames);
+    return stats_;
+  }
+
+ private:
+  SimulationStats stats_;
+  double active_sum_ = 0.0;
+  double odom_squared_error_sum_ = 0.0;
+  int current_loop_ = 0;
+};
+
+}  // namespace
+
+bool SimulationOptions::IsValid(std::string* why) const {
+  if (!RequirePart(track, "track", why) || !RequirePart(world, "world", why) ||
+      !RequirePart(arena.floor, "arena.floor", why) || !RequirePart(robot, "robot", why) ||
+      !RequirePart(follower, "follower", why) || !RequirePart(odometry, "odometry", why) ||
+      !RequirePart(hall, "hall", why) ||
+      !Require(sensor_rate_hz > 0.0, "sensor_rate_hz must be positive, got " + NumberText(sensor_rate_hz), why)) {
+    return false;
+  }
+  const double ratio = 1.0 / (sensor_rate_hz * world.dt_s);
+  return Require(ratio >= 1.0 && std::abs(ratio - std::round(ratio)) <= 1e-9,
+                 "sensor_rate_hz must divide the physics rate " + NumberText(1.0 / world.dt_s) +
+                     " Hz (e.g. 100, 50, 20 or 10 Hz), got " + NumberText(sensor_rate_hz),
+                 why) &&
+         Require(max_duration_s >= 0.0, "max_duration_s must not be negative, got " + NumberText(max_duration_s),
+                 why) &&
+         MastFaultsAreValid(mast_faults, why);
+}
+
+void ValidateSimulationOptions(const SimulationOptions& options) { ThrowUnlessValid("Simulate", options); }
 
 SimulationStats Simulate(const SimulationOptions& options, const std::function<void(const SimFrame&)>& on_frame,
                          const std::function<void(double)>& on_progress) {
   ValidateSimulationOptions(options);
   const Track track = MakeTrack(options.track);
-  World world(options.world);
-  const ArenaBodies arena = BuildArena(world, options.arena, options.seed);
-  Rm3Robot robot(world, options.robot, PoseToIsometry(track.start()));
-  OdometrySensors odometry(options.seed, options.odometry, options.robot.kinematics, PoseToIsometry(track.start()));
-  std::vector<HallSensor> hall;
-  hall.reserve(kNumWhiskers);
-  for (int w = 0; w < kNumWhiskers; ++w) {
-    hall.emplace_back(options.hall_geometry, DrawHallUnitVariation(options.seed, w, options.hall), options.hall,
-                      options.seed, w);
-  }
-
+  Run run(options, track);
   const int ticks_per_frame = TicksPerFrame(options);
   const double frame_dt_s = ticks_per_frame * options.world.dt_s;
   const double duration_s =
       options.max_duration_s > 0.0 ? std::min(options.max_duration_s, track.duration_s()) : track.duration_s();
   const int64_t num_frames = static_cast<int64_t>(std::floor(duration_s / frame_dt_s + 1e-9)) + 1;
-  SimulationStats stats;
-  Eigen::Vector3d previous_v_world = Eigen::Vector3d::Zero();
-  double active_sum = 0.0;
-  double odom_squared_error_sum = 0.0;
-  int current_loop = 0;
+  StatsGatherer stats;
   int64_t last_progress_s = -1;
-  std::vector<bool> mast_fault_applied(options.mast_faults.faults.size(), false);
-
   for (int64_t frame_index = 0; frame_index < num_frames; ++frame_index) {
-    const double t_s = world.time_s();
-    for (size_t i = 0; i < options.mast_faults.faults.size(); ++i) {
-      const SensorFault& fault = options.mast_faults.faults[i];
-      if (!mast_fault_applied[i] && t_s >= fault.start_s) {
-        robot.ApplyMastFault(world, fault.target, fault.kind);
-        mast_fault_applied[i] = true;
-      }
-    }
-    // Sense.
-    robot.UpdateWhiskerActivity(world);
-    SimFrame frame;
-    frame.stamp_ns = world.tick() * static_cast<int64_t>(std::llround(options.world.dt_s * 1e9));
-    frame.T_world_robot = robot.T_world_robot();
-    frame.v_robot_mps = robot.v_robot_mps();
-    frame.w_robot_radps = robot.w_robot_radps();
-    const Eigen::Matrix3d R_world_robot = frame.T_world_robot.linear();
-    const Eigen::Vector3d v_world = R_world_robot * frame.v_robot_mps;
-    const Eigen::Vector3d a_world = frame_index == 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d((v_world - previous_v_world) / frame_dt_s);
-    previous_v_world = v_world;
-    const Eigen::Vector3d specific_force_robot =
-        R_world_robot.transpose() * (a_world - Eigen::Vector3d(0, 0, -options.world.gravity_mps2));
-    frame.screw_cmd_radps = robot.screw_command_radps();
-    frame.screw_angle_rad = robot.screw_angle_rad();
-    const bool standing_still = t_s < options.track.settle_s;
-    odometry.Update(frame_dt_s, robot.screw_speed_radps(), frame.w_robot_radps, specific_force_robot, standing_still,
-                    &frame);
-    frame.in_contact = robot.WhiskerContacts(world.bullet());
-    for (int w = 0; w < kNumWhiskers; ++w) {
-      const WhiskerMast& mast = robot.mast(w);
-      const Eigen::Vector3d u = mast.MastDirWhisker();
-      const WhiskerMount& mount = robot.mounts()[static_cast<size_t>(w)];
-      frame.hall_lsb[static_cast<size_t>(w)] = hall[static_cast<size_t>(w)].Read(u);
-      frame.tip_robot_m[static_cast<size_t>(w)] = mount.T_robot_whisker * (mount.mast_length_m * u);
-      frame.deflection_rad[static_cast<size_t>(w)] = mast.DeflectionRad();
-    }
-    active_sum += robot.NumActiveWhiskers();
+    const double t_s = run.world().time_s();
+    run.ApplyDueMastFaults(t_s);
+    const SimFrame frame = run.Sense(frame_index, frame_dt_s, t_s);
     const TrackSample reference = track.At(t_s);
-    if (reference.loop != current_loop) {
-      stats.odom_rmse_at_loop_end_m.push_back(std::sqrt(odom_squared_error_sum / static_cast<double>(stats.frames)));
-      current_loop = reference.loop;
-    }
-    odom_squared_error_sum +=
-        (frame.T_world_robot.translation() - frame.T_odom_robot.translation()).head<2>().squaredNorm();
-    stats.max_track_error_m =
-        std::max(stats.max_track_error_m, std::hypot(reference.pose.x_m - frame.T_world_robot.translation().x(),
-                                                     reference.pose.y_m - frame.T_world_robot.translation().y()));
+    stats.Add(frame, reference, run.NumActiveWhiskers());
     on_frame(frame);
-    ++stats.frames;
     if (on_progress && static_cast<int64_t>(t_s) != last_progress_s) {
       last_progress_s = static_cast<int64_t>(t_s);
       on_progress(std::min(1.0, t_s / duration_s));
     }
     if (frame_index + 1 == num_frames) break;
-
-    // Control at the sensor rate, then physics until the next frame.
-    const Twist2 command = FollowTrack(reference, IsometryToPose(frame.T_world_robot), options.follower);
-    std::array<double, kNumScrews> screw_radps = InverseKinematics(options.robot.kinematics, command);
-    // RM3 motors take integer RPM goals (robominer_msgs MotorModuleCommand).
-    for (double& w : screw_radps) w = std::round(w * 60.0 / (2.0 * M_PI)) * 2.0 * M_PI / 60.0;
-    robot.SetScrewCommand(screw_radps);
-    for (int k = 0; k < ticks_per_frame; ++k) {
-      robot.UpdateMotors(options.world.dt_s);
-      MoveObstacles(options.arena, arena, world.time_s() + options.world.dt_s);
-      world.Step();
-    }
+    run.ControlAndStep(reference, frame, ticks_per_frame);
   }
-  stats.odom_rmse_at_loop_end_m.push_back(std::sqrt(odom_squared_error_sum / static_cast<double>(stats.frames)));
-  stats.physics_ticks = world.tick();
-  stats.simulated_s = world.time_s();
-  stats.mean_active_whiskers = active_sum / static_cast<double>(stats.frames);
+  const SimulationStats result = stats.Finish(run.world());
   if (on_progress) on_progress(1.0);
-  return stats;
+  return result;
 }
 
 nlohmann::json SimulationOptionsToJson(const SimulationOptions& o) {

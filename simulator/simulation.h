@@ -39,6 +39,10 @@ struct SimulationOptions {
   // Stop after this much simulated time (0 = run the whole track); for smoke
   // tests and quick looks.
   double max_duration_s = 0.0;
+
+  // False, with the rule broken in *why (when why is not null), if a value or a
+  // part is out of range (a part's rule named by the part, "track: ...").
+  bool IsValid(std::string* why) const;
 };
 
 struct SimulationStats {
@@ -52,10 +56,10 @@ struct SimulationStats {
   std::vector<double> odom_rmse_at_loop_end_m;
 };
 
-// Checks option ranges; throws std::invalid_argument naming the bad value.
+// Throws std::invalid_argument("Simulate: " + the rule broken) for invalid options.
 void ValidateSimulationOptions(const SimulationOptions& options);
 
-// Runs the whole track. `on_frame` receives every sensor frame in order;
+// Runs the whole track (throws as ValidateSimulationOptions). `on_frame` receives every sensor frame in order;
 // `on_progress` (optional) the fraction done, about once per simulated second.
 SimulationStats Simulate(const SimulationOptions& options, const std::function<void(const SimFrame&)>& on_frame,
                          const std::function<void(double)>& on_progress = {});

@@ -7,8 +7,36 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/fields.h"
+#include "common/option_rules.h"
+
 namespace wb {
 
+bool MastOptions::IsValid(std::string* why) const {
+  return Require(radius_m > 0.0, "radius_m must be positive, got " + NumberText(radius_m), why) &&
+         Require(mass_kg > 0.0, "mass_kg must be positive, got " + NumberText(mass_kg), why) &&
+         // The rest pose under gravity divides by it (EquilibriumRad).
+         Require(stiffness_Nm_per_rad > 0.0,
+                 "stiffness_Nm_per_rad must be positive, got " + NumberText(stiffness_Nm_per_rad), why) &&
+         Require(damping_ratio >= 0.0, "damping_ratio must not be negative, got " + NumberText(damping_ratio), why) &&
+         Require(max_deflection_rad > 0.0 && max_deflection_rad <= 0.5 * M_PI,
+                 "max_deflection_rad must be in (0, pi/2], got " + NumberText(max_deflection_rad), why) &&
+         Require(friction >= 0.0, "friction must not be negative, got " + NumberText(friction), why) &&
+         Require(contact_distance_m >= 0.0,
+                 "contact_distance_m must not be negative, got " + NumberText(contact_distance_m), why) &&
+         Require(activation_margin_m >= 0.0,
+                 "activation_margin_m must not be negative, got " + NumberText(activation_margin_m), why) &&
+         Require(settled_deflection_rad >= 0.0,
+                 "settled_deflection_rad must not be negative, got " + NumberText(settled_deflection_rad), why) &&
+         Require(settled_rate_radps >= 0.0,
+                 "settled_rate_radps must not be negative, got " + NumberText(settled_rate_radps), why) &&
+         Require(broken_damping_Nms_per_rad >= 0.0,
+                 "broken_damping_Nms_per_rad must not be negative, got " + NumberText(broken_damping_Nms_per_rad), why) &&
+         Require(stuck_breakaway_torque_Nm > 0.0,
+                 "stuck_breakaway_torque_Nm must be positive, got " + NumberText(stuck_breakaway_torque_Nm), why) &&
+         Require(stuck_stiffness_Nm_per_rad > 0.0,
+                 "stuck_stiffness_Nm_per_rad must be positive, got " + NumberText(stuck_stiffness_Nm_per_rad), why);
+}
 
 WhiskerMast::WhiskerMast(World& world, btRigidBody* robot_body, const btTransform& T_body_whisker,
                          const WhiskerMount& mount, const MastOptions& options, int whisker_index)
@@ -17,6 +45,7 @@ WhiskerMast::WhiskerMast(World& world, btRigidBody* robot_body, const btTransfor
       mass_kg_(options.mass_kg),
       options_(options),
       T_body_whisker_(T_body_whisker) {
+  ThrowUnlessValid(__func__, options);
   const double L = mount.mast_length_m;
   const double r = options.radius_m;
   // Capsule from the pivot to the tip; the body frame sits at its centre.

@@ -19,6 +19,8 @@
 
 #include <Eigen/Geometry>
 
+#include <string>
+
 #include "physics/world.h"
 #include "whisker_model/whisker_layout.h"
 
@@ -89,12 +91,17 @@ struct MastOptions {
   // 0.04 rad/s under half the breakaway torque: the solver never quite holds it.)
   double stuck_breakaway_torque_Nm = 0.3;
   double stuck_stiffness_Nm_per_rad = 5.0;  // below the 9.4 N m/rad clamp of the 20 g mast at 1 kHz
+
+  // False, with the rule broken in *why (when why is not null), if a value is out of range.
+  // (What Bullet's clamps allow depends on the time step: the WhiskerMast checks it.)
+  bool IsValid(std::string* why) const;
 };
 
 class WhiskerMast {
  public:
   // `T_body_whisker`: the whisker frame (pivot, z = rest mast axis) in the
-  // coordinates of `robot_body`'s rigid-body frame.
+  // coordinates of `robot_body`'s rigid-body frame. Throws std::invalid_argument
+  // for invalid options, or a spring or damping Bullet would clamp at the world's time step.
   WhiskerMast(World& world, btRigidBody* robot_body, const btTransform& T_body_whisker,
               const WhiskerMount& mount, const MastOptions& options, int whisker_index);
 

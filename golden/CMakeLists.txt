@@ -1,5 +1,6 @@
 # Offscreen renderer (OSMesa), snapshots, charts, PNG I/O and image comparison.
-# Plain-data inputs: depends on no other folder of the bench.
+# Plain-data inputs: depends on no other folder of the bench but common/ (the
+# rules of its options: fields.h, option_rules.h).
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
 
@@ -18,7 +19,7 @@ add_library(wb_golden
 target_include_directories(wb_golden PUBLIC ${PROJECT_SOURCE_DIR})
 # libOSMesa only, never also libGL: libOSMesa exports the whole GL API, and with
 # libGL linked the calls bind to glvnd and go nowhere (evaluation.md 11.1).
-target_link_libraries(wb_golden PUBLIC Eigen3::Eigen PRIVATE PkgConfig::OSMESA PNG::PNG)
+target_link_libraries(wb_golden PUBLIC Eigen3::Eigen PRIVATE wb_common PkgConfig::OSMESA PNG::PNG)
 wb_forbid_bullet(wb_golden)
 
 # Renders a synthetic scene: wb_snapshot_demo [output directory, default /tmp].

@@ -96,22 +96,10 @@ void DrawMarker(const Eigen::Vector2d& c, double size, int shape, const Rgb8& rg
 
 }  // namespace
 
-bool ChartOptions::IsValid(std::string* error) const {
-  const auto fail = [error](const char* message) {
-    if (error != nullptr) *error = message;
-    return false;
-  };
-  if (width_px < 1 || width_px > 8192) return fail("width_px must be in 1..8192");
-  if (height_px < 1 || height_px > 8192) return fail("height_px must be in 1..8192");
-  if (margin_px < 0) return fail("margin_px must be >= 0");
-  if (!(line_width_px > 0.0) || !std::isfinite(line_width_px)) {
-    return fail("line_width_px must be > 0");
-  }
-  if (!(marker_size_px > 0.0) || !std::isfinite(marker_size_px)) {
-    return fail("marker_size_px must be > 0");
-  }
-  if (text_scale < 1 || text_scale > 8) return fail("text_scale must be in 1..8");
-  return true;
+bool ChartOptions::IsValid(std::string* why) const {
+  return internal::FigureSizeIsValid(width_px, height_px, margin_px, text_scale, why) &&
+         internal::WidthIsValid("line_width_px", line_width_px, why) &&
+         internal::WidthIsValid("marker_size_px", marker_size_px, why);
 }
 
 Eigen::Vector2d ChartView::ToPixel(double loop, double rmse_m) const {

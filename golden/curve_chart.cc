@@ -5,6 +5,8 @@
 #include <functional>
 #include <stdexcept>
 
+#include "common/fields.h"
+#include "common/option_rules.h"
 #include "golden/internal/bitmap_font.h"
 #include "golden/internal/canvas.h"
 #include "golden/internal/chart_style.h"
@@ -194,39 +196,36 @@ void DrawLegend(const std::vector<CurveSeries>& series, const CurveChartOptions&
 
 }  // namespace
 
-bool CurveChartOptions::IsValid(std::string* error) const {
-  const auto fail = [error](const std::string& message) {
-    if (error != nullptr) *error = message;
+bool CurveChartOptions::IsValid(std::string* why) const {
+  if (!internal::FigureSizeIsValid(width_px, height_px, margin_px, text_scale, why) ||
+      !Require(std::isfinite(x_start), "x_start must be finite, got " + NumberText(x_start), why) ||
+      !internal::WidthIsValid("x_step", x_step, why)) {
     return false;
-  };
-  if (width_px < 1 || width_px > 8192) return fail("width_px must be in 1..8192");
-  if (height_px < 1 || height_px > 8192) return fail("height_px must be in 1..8192");
-  if (margin_px < 0) return fail("margin_px must be >= 0");
-  if (!std::isfinite(x_start)) return fail("x_start must be finite");
-  if (!(x_step > 0.0) || !std::isfinite(x_step)) return fail("x_step must be > 0");
+  }
   for (const Line& line : horizontal_lines) {
-    if (!(line.value >= 0.0) || !std::isfinite(line.value)) {
-      return fail("horizontal line '" + line.label + "' must be at a finite value >= 0");
+    if (!Require(line.value >= 0.0 && std::isfinite(line.value),
+                 "horizontal line '" + line.label + "' must be at a finite value >= 0, got " + NumberText(line.value),
+                 why)) {
+      return false;
     }
   }
   for (const Line& line : vertical_lines) {
-    if (!std::isfinite(line.value)) {
-      return fail("vertical line '" + line.label + "' must be at a finite value");
+    if (!Require(std::isfinite(line.value),
+                 "vertical line '" + line.label + "' must be at a finite value, got " + NumberText(line.value), why)) {
+      return false;
     }
   }
   for (const Band& band : bands) {
-    if (!std::isfinite(band.x0) || !std::isfinite(band.x1) || !(band.x0 < band.x1)) {
-      return fail("band '" + band.label + "' needs finite x0 < x1");
+    if (!Require(std::isfinite(band.x0) && std::isfinite(band.x1) && band.x0 < band.x1,
+                 "band '" + band.label + "' needs finite x0 < x1, got " + NumberText(band.x0) + " and " +
+                     NumberText(band.x1),
+                 why)) {
+      return false;
     }
   }
-  if (!(line_width_px > 0.0) || !std::isfinite(line_width_px)) {
-    return fail("line_width_px must be > 0");
-  }
-  if (reference_line_width_px < 1 || reference_line_width_px > 16) {
-    return fail("reference_line_width_px must be in 1..16");
-  }
-  if (text_scale < 1 || text_scale > 8) return fail("text_scale must be in 1..8");
-  return true;
+  return internal::WidthIsValid("line_width_px", line_width_px, why) &&
+         Require(reference_line_width_px >= 1 && reference_line_width_px <= 16,
+                 "reference_line_width_px must be in [1, 16], got " + std::to_string(reference_line_width_px), why);
 }
 
 Eigen::Vector2d CurveChartView::ToPixel(double x, double y) const {

@@ -67,8 +67,8 @@ struct CurveChartOptions {
   // Font pixels per screen pixel for labels (the title uses one more).
   int text_scale = 2;
 
-  // False, with a reason in 'error' (if given), when a value is out of range.
-  bool IsValid(std::string* error = nullptr) const;
+  // False, with the rule broken in *why (when why is not null), if a value is out of range.
+  bool IsValid(std::string* why) const;
 };
 
 // Where the chart puts data: pixel = (origin_px.x + px_per_x * x,

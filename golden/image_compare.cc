@@ -4,6 +4,8 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "common/fields.h"
+
 namespace wb {
 namespace {
 
@@ -23,16 +25,11 @@ std::string SizeText(const Image& image) {
 
 }  // namespace
 
-bool ImageCompareOptions::IsValid(std::string* error) const {
-  const auto fail = [error](const char* message) {
-    if (error != nullptr) *error = message;
-    return false;
-  };
-  if (channel_tolerance < 0 || channel_tolerance > 255) {
-    return fail("channel_tolerance must be in 0..255");
-  }
-  if (max_differing_pixels < 0) return fail("max_differing_pixels must be >= 0");
-  return true;
+bool ImageCompareOptions::IsValid(std::string* why) const {
+  return Require(channel_tolerance >= 0 && channel_tolerance <= 255,
+                 "channel_tolerance must be in [0, 255], got " + std::to_string(channel_tolerance), why) &&
+         Require(max_differing_pixels >= 0,
+                 "max_differing_pixels must not be negative, got " + std::to_string(max_differing_pixels), why);
 }
 
 ImageCompareResult CompareImages(const Image& expected, const Image& actual,

@@ -18,8 +18,8 @@ struct ImageCompareOptions {
   // The comparison passes with at most this many differing pixels.
   int64_t max_differing_pixels = 0;
 
-  // False, with a reason in 'error' (if given), when a value is out of range.
-  bool IsValid(std::string* error = nullptr) const;
+  // False, with the rule broken in *why (when why is not null), if a value is out of range.
+  bool IsValid(std::string* why) const;
 };
 
 struct ImageCompareResult {

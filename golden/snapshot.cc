@@ -249,20 +249,10 @@ void DrawPanel(const SnapshotScene& scene, const SnapshotOptions& options, const
 
 }  // namespace
 
-bool SnapshotOptions::IsValid(std::string* error) const {
-  const auto fail = [error](const char* message) {
-    if (error != nullptr) *error = message;
-    return false;
-  };
-  if (width_px < 1 || width_px > 8192) return fail("width_px must be in 1..8192");
-  if (height_px < 1 || height_px > 8192) return fail("height_px must be in 1..8192");
-  if (margin_px < 0) return fail("margin_px must be >= 0");
-  if (!(point_size > 0.0) || !std::isfinite(point_size)) return fail("point_size must be > 0");
-  if (!(path_width_px > 0.0) || !std::isfinite(path_width_px)) {
-    return fail("path_width_px must be > 0");
-  }
-  if (text_scale < 1 || text_scale > 8) return fail("text_scale must be in 1..8");
-  return true;
+bool SnapshotOptions::IsValid(std::string* why) const {
+  return internal::FigureSizeIsValid(width_px, height_px, margin_px, text_scale, why) &&
+         internal::WidthIsValid("point_size", point_size, why) &&
+         internal::WidthIsValid("path_width_px", path_width_px, why);
 }
 
 Eigen::Vector2d SnapshotView::ToPixel(const Eigen::Vector3d& p_m) const {

@@ -5,11 +5,32 @@
 #include <memory>
 #include <stdexcept>
 
+#include "common/fields.h"
+#include "common/option_rules.h"
 #include "golden/internal/bitmap_font.h"
 #include "golden/renderer.h"
 
 namespace wb {
 namespace internal {
+
+// Larger figures than the renderer's framebuffers hold are refused (CreateOffscreenRenderer).
+constexpr int kMaxFigurePx = 8192;
+constexpr int kMaxTextScale = 8;
+
+bool FigureSizeIsValid(int width_px, int height_px, int margin_px, int text_scale, std::string* why) {
+  return Require(width_px >= 1 && width_px <= kMaxFigurePx,
+                 "width_px must be in [1, 8192], got " + std::to_string(width_px), why) &&
+         Require(height_px >= 1 && height_px <= kMaxFigurePx,
+                 "height_px must be in [1, 8192], got " + std::to_string(height_px), why) &&
+         Require(margin_px >= 0, "margin_px must not be negative, got " + std::to_string(margin_px), why) &&
+         Require(text_scale >= 1 && text_scale <= kMaxTextScale,
+                 "text_scale must be in [1, 8], got " + std::to_string(text_scale), why);
+}
+
+bool WidthIsValid(const std::string& name, double width_px, std::string* why) {
+  return Require(width_px > 0.0 && std::isfinite(width_px),
+                 name + " must be positive and finite, got " + NumberText(width_px), why);
+}
 
 FigureFrame LayOutFrame(const FrameSpec& spec, const char* caller) {
   const int s = spec.text_scale;

@@ -24,6 +24,12 @@ constexpr int kPanelGapPx = 28;
 // Smallest plot width and height a figure accepts.
 constexpr int kMinPlotPx = 64;
 
+// The rules of IsValid the options of all three figures have: width_px and
+// height_px in [1, 8192], margin_px not negative, text_scale in [1, 8].
+bool FigureSizeIsValid(int width_px, int height_px, int margin_px, int text_scale, std::string* why);
+// The rule of a line or marker width `name`: positive and finite.
+bool WidthIsValid(const std::string& name, double width_px, std::string* why);
+
 // Pixel rectangle [x0, x1) x [y0, y1).
 struct Box {
   double x0 = 0, y0 = 0, x1 = 0, y1 = 0;

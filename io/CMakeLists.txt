@@ -5,6 +5,9 @@ add_library(wb_io
   cdr.cc
   dataset_reader.cc
   dataset_writer.cc
+  internal/mcap_data_section.cc
+  internal/mcap_records.cc
+  internal/mcap_summary.cc
   mcap_reader.cc
   mcap_writer.cc
   pcd.cc

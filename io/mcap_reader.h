@@ -25,6 +25,8 @@ struct McapReaderOptions {
   // guards allocations against corrupt length or offset fields. 256 MiB is
   // far above McapWriter's 1 MiB chunks.
   uint64_t max_record_bytes = uint64_t{256} << 20;
+
+  bool IsValid(std::string* why) const;
 };
 
 struct McapHeader {
@@ -100,7 +102,8 @@ struct McapSummaryOffset {
 class McapReader {
  public:
   // Opens and fully validates 'path' (one pass over the whole file; message
-  // payloads are not kept). Throws std::runtime_error on any violation.
+  // payloads are not kept). Throws std::runtime_error on any violation, and
+  // std::invalid_argument("McapReader: <why>") for invalid options.
   explicit McapReader(std::string path, McapReaderOptions options = {});
 
   const std::string& path() const { return path_; }
@@ -128,20 +131,10 @@ class McapReader {
   std::vector<McapMessage> ReadMessages(const std::string& topic) const;
 
  private:
-  struct ScanResult;
-  // One pass over the data section; 'on_message' may be empty.
-  void ScanDataSection(const std::function<void(const McapMessage&)>& on_message,
-                       ScanResult& result) const;
-  void ReadSummary(const ScanResult& scan);
-  [[noreturn]] void Fail(uint64_t offset, const std::string& what) const;
-
   std::string path_;
   McapReaderOptions options_;
-  uint64_t file_size_ = 0;
-  uint64_t footer_offset_ = 0;
-  uint64_t summary_start_ = 0;
-  uint64_t summary_offset_start_ = 0;
-  uint32_t summary_crc_ = 0;
+  // Where the data section ends: the summary, its offsets or the footer.
+  uint64_t data_limit_ = 0;
 
   McapHeader header_;
   std::map<uint16_t, McapSchema> schemas_;

@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "common/fields.h"
 #include "io/internal/mcap_format.h"
 
 namespace wb {
@@ -71,16 +72,19 @@ uint32_t Crc32(uint32_t crc, const std::string& bytes) {
 
 }  // namespace
 
+bool McapWriterOptions::IsValid(std::string* why) const {
+  return Require(!library.empty(),
+                 "library must name the writing program and its version, e.g. "
+                 "\"whiskerbench 0.1.0\", got \"\"",
+                 why) &&
+         Require(chunk_size_bytes > 0, "chunk_size_bytes must be positive, got 0", why);
+}
+
 McapWriter::McapWriter(std::ostream& out, McapWriterOptions options)
     : out_(out), options_(std::move(options)) {
-  if (options_.library.empty()) {
-    throw std::runtime_error(
-        "McapWriter: options.library is empty; expected the writer's "
-        "name and version, e.g. \"whiskerbench 0.1.0\"");
-  }
-  if (options_.chunk_size_bytes == 0) {
-    throw std::runtime_error("McapWriter: options.chunk_size_bytes is 0; expected > 0");
-  }
+  // A runtime_error, as for every other misuse of the writer.
+  std::string why;
+  if (!options_.IsValid(&why)) throw std::runtime_error("McapWriter: " + why);
   Emit(std::string(internal::kMcapMagic.begin(), internal::kMcapMagic.end()));
   Emit(Record(McapOp::kHeader,
               FieldBuffer().String(options_.profile).String(options_.library).str()));

@@ -31,13 +31,16 @@ struct McapWriterOptions {
   // A chunk is closed once its records reach this many bytes (formats.md 3:
   // about 1 MiB, also the C++ library's default). Must be > 0.
   uint64_t chunk_size_bytes = 1 << 20;
+
+  bool IsValid(std::string* why) const;
 };
 
 class McapWriter {
  public:
   // Writes the magic and the Header record to 'out' right away. 'out' must
   // outlive the writer; it is never seeked (offsets are counted), so any
-  // binary ostream works. Throws on invalid options.
+  // binary ostream works. Throws std::runtime_error("McapWriter: <why>") for
+  // invalid options.
   McapWriter(std::ostream& out, McapWriterOptions options);
   McapWriter(const McapWriter&) = delete;
   McapWriter& operator=(const McapWriter&) = delete;

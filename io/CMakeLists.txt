@@ -5,6 +5,8 @@ add_library(wb_io
   cdr.cc
   dataset_reader.cc
   dataset_writer.cc
+  internal/dataset_header.cc
+  internal/frame_assembler.cc
   internal/mcap_data_section.cc
   internal/mcap_records.cc
   internal/mcap_summary.cc

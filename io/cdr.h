@@ -70,6 +70,8 @@ class CdrWriter {
   std::vector<uint8_t> TakeBytes() { return std::move(buffer_); }
 
  private:
+  friend class CdrWriteArchive;
+
   // Overloads so the templates above dispatch on the element type.
   void WritePrimitive(bool v) { WriteBool(v); }
   void WritePrimitive(uint8_t v) { WriteU8(v); }
@@ -138,6 +140,8 @@ class CdrReader {
   size_t payload_offset() const { return offset_ - kCdrHeaderSize; }
 
  private:
+  friend class CdrReadArchive;
+
   void ReadPrimitive(bool& v) { v = ReadBool(); }
   void ReadPrimitive(uint8_t& v) { v = ReadU8(); }
   void ReadPrimitive(int16_t& v) { v = ReadI16(); }
@@ -158,6 +162,64 @@ class CdrReader {
   const uint8_t* data_;
   size_t size_;
   size_t offset_ = kCdrHeaderSize;  // absolute offset into data_
+};
+
+// The two archives a message's Fields(archive, msg) runs with
+// (ros_messages.h), so that a message lists its fields once for writing and
+// reading. Each offers Value (a primitive), FixedArray (T[N] of a
+// primitive), Sequence (T[] of a primitive) and Messages (T[] of a message
+// type, with the smallest encoded size of one element, which bounds a count
+// read from the data).
+class CdrWriteArchive {
+ public:
+  explicit CdrWriteArchive(CdrWriter& writer) : writer_(writer) {}
+
+  template <typename T>
+  void Value(const T& value) {
+    writer_.WritePrimitive(value);
+  }
+  template <typename T, size_t N>
+  void FixedArray(const std::array<T, N>& values) {
+    writer_.WriteFixedArray(values);
+  }
+  template <typename T>
+  void Sequence(const std::vector<T>& values) {
+    writer_.WriteSequence(values);
+  }
+  template <typename Msg>
+  void Messages(std::vector<Msg>& messages, size_t /*min_element_size*/) {
+    writer_.WriteSequenceLength(messages.size());
+    for (Msg& m : messages) Fields(*this, m);
+  }
+
+ private:
+  CdrWriter& writer_;
+};
+
+class CdrReadArchive {
+ public:
+  explicit CdrReadArchive(CdrReader& reader) : reader_(reader) {}
+
+  template <typename T>
+  void Value(T& value) {
+    reader_.ReadPrimitive(value);
+  }
+  template <typename T, size_t N>
+  void FixedArray(std::array<T, N>& values) {
+    reader_.ReadFixedArray(values);
+  }
+  template <typename T>
+  void Sequence(std::vector<T>& values) {
+    reader_.ReadSequence(values);
+  }
+  template <typename Msg>
+  void Messages(std::vector<Msg>& messages, size_t min_element_size) {
+    messages.resize(reader_.ReadSequenceLength(min_element_size));
+    for (Msg& m : messages) Fields(*this, m);
+  }
+
+ private:
+  CdrReader& reader_;
 };
 
 }  // namespace wb

@@ -23,201 +23,6 @@ Time TimeFromNanoseconds(int64_t stamp_ns) {
   return Time{static_cast<int32_t>(sec), static_cast<uint32_t>(nanosec)};
 }
 
-// ---------------------------------------------------------------- Serialize
-
-void Serialize(CdrWriter& w, const Time& m) {
-  w.WriteI32(m.sec);
-  w.WriteU32(m.nanosec);
-}
-void Serialize(CdrWriter& w, const Header& m) {
-  Serialize(w, m.stamp);
-  w.WriteString(m.frame_id);
-}
-void Serialize(CdrWriter& w, const Point& m) {
-  w.WriteF64(m.x);
-  w.WriteF64(m.y);
-  w.WriteF64(m.z);
-}
-void Serialize(CdrWriter& w, const Vector3& m) {
-  w.WriteF64(m.x);
-  w.WriteF64(m.y);
-  w.WriteF64(m.z);
-}
-void Serialize(CdrWriter& w, const Quaternion& m) {
-  w.WriteF64(m.x);
-  w.WriteF64(m.y);
-  w.WriteF64(m.z);
-  w.WriteF64(m.w);
-}
-void Serialize(CdrWriter& w, const Pose& m) {
-  Serialize(w, m.position);
-  Serialize(w, m.orientation);
-}
-void Serialize(CdrWriter& w, const Twist& m) {
-  Serialize(w, m.linear);
-  Serialize(w, m.angular);
-}
-void Serialize(CdrWriter& w, const PoseWithCovariance& m) {
-  Serialize(w, m.pose);
-  w.WriteFixedArray(m.covariance);
-}
-void Serialize(CdrWriter& w, const TwistWithCovariance& m) {
-  Serialize(w, m.twist);
-  w.WriteFixedArray(m.covariance);
-}
-void Serialize(CdrWriter& w, const PoseStamped& m) {
-  Serialize(w, m.header);
-  Serialize(w, m.pose);
-}
-void Serialize(CdrWriter& w, const Transform& m) {
-  Serialize(w, m.translation);
-  Serialize(w, m.rotation);
-}
-void Serialize(CdrWriter& w, const TransformStamped& m) {
-  Serialize(w, m.header);
-  w.WriteString(m.child_frame_id);
-  Serialize(w, m.transform);
-}
-void Serialize(CdrWriter& w, const Odometry& m) {
-  Serialize(w, m.header);
-  w.WriteString(m.child_frame_id);
-  Serialize(w, m.pose);
-  Serialize(w, m.twist);
-}
-void Serialize(CdrWriter& w, const Imu& m) {
-  Serialize(w, m.header);
-  Serialize(w, m.orientation);
-  w.WriteFixedArray(m.orientation_covariance);
-  Serialize(w, m.angular_velocity);
-  w.WriteFixedArray(m.angular_velocity_covariance);
-  Serialize(w, m.linear_acceleration);
-  w.WriteFixedArray(m.linear_acceleration_covariance);
-}
-void Serialize(CdrWriter& w, const JointState& m) {
-  Serialize(w, m.header);
-  w.WriteSequence(m.name);
-  w.WriteSequence(m.position);
-  w.WriteSequence(m.velocity);
-  w.WriteSequence(m.effort);
-}
-void Serialize(CdrWriter& w, const TFMessage& m) {
-  w.WriteSequenceLength(m.transforms.size());
-  for (const TransformStamped& t : m.transforms) Serialize(w, t);
-}
-void Serialize(CdrWriter& w, const HallReadings& m) {
-  Serialize(w, m.header);
-  w.WriteF32(m.lsb_mt);
-  w.WriteSequence(m.bx_lsb);
-  w.WriteSequence(m.by_lsb);
-  w.WriteSequence(m.bz_lsb);
-}
-void Serialize(CdrWriter& w, const WhiskerTruth& m) {
-  Serialize(w, m.header);
-  w.WriteSequenceLength(m.tip_robot.size());
-  for (const Point& p : m.tip_robot) Serialize(w, p);
-  w.WriteSequence(m.deflection_x_rad);
-  w.WriteSequence(m.deflection_y_rad);
-  w.WriteSequence(m.in_contact);
-}
-
-// -------------------------------------------------------------- Deserialize
-
-void Deserialize(CdrReader& r, Time& m) {
-  m.sec = r.ReadI32();
-  m.nanosec = r.ReadU32();
-}
-void Deserialize(CdrReader& r, Header& m) {
-  Deserialize(r, m.stamp);
-  m.frame_id = r.ReadString();
-}
-void Deserialize(CdrReader& r, Point& m) {
-  m.x = r.ReadF64();
-  m.y = r.ReadF64();
-  m.z = r.ReadF64();
-}
-void Deserialize(CdrReader& r, Vector3& m) {
-  m.x = r.ReadF64();
-  m.y = r.ReadF64();
-  m.z = r.ReadF64();
-}
-void Deserialize(CdrReader& r, Quaternion& m) {
-  m.x = r.ReadF64();
-  m.y = r.ReadF64();
-  m.z = r.ReadF64();
-  m.w = r.ReadF64();
-}
-void Deserialize(CdrReader& r, Pose& m) {
-  Deserialize(r, m.position);
-  Deserialize(r, m.orientation);
-}
-void Deserialize(CdrReader& r, Twist& m) {
-  Deserialize(r, m.linear);
-  Deserialize(r, m.angular);
-}
-void Deserialize(CdrReader& r, PoseWithCovariance& m) {
-  Deserialize(r, m.pose);
-  r.ReadFixedArray(m.covariance);
-}
-void Deserialize(CdrReader& r, TwistWithCovariance& m) {
-  Deserialize(r, m.twist);
-  r.ReadFixedArray(m.covariance);
-}
-void Deserialize(CdrReader& r, PoseStamped& m) {
-  Deserialize(r, m.header);
-  Deserialize(r, m.pose);
-}
-void Deserialize(CdrReader& r, Transform& m) {
-  Deserialize(r, m.translation);
-  Deserialize(r, m.rotation);
-}
-void Deserialize(CdrReader& r, TransformStamped& m) {
-  Deserialize(r, m.header);
-  m.child_frame_id = r.ReadString();
-  Deserialize(r, m.transform);
-}
-void Deserialize(CdrReader& r, Odometry& m) {
-  Deserialize(r, m.header);
-  m.child_frame_id = r.ReadString();
-  Deserialize(r, m.pose);
-  Deserialize(r, m.twist);
-}
-void Deserialize(CdrReader& r, Imu& m) {
-  Deserialize(r, m.header);
-  Deserialize(r, m.orientation);
-  r.ReadFixedArray(m.orientation_covariance);
-  Deserialize(r, m.angular_velocity);
-  r.ReadFixedArray(m.angular_velocity_covariance);
-  Deserialize(r, m.linear_acceleration);
-  r.ReadFixedArray(m.linear_acceleration_covariance);
-}
-void Deserialize(CdrReader& r, JointState& m) {
-  Deserialize(r, m.header);
-  r.ReadSequence(m.name);
-  r.ReadSequence(m.position);
-  r.ReadSequence(m.velocity);
-  r.ReadSequence(m.effort);
-}
-void Deserialize(CdrReader& r, TFMessage& m) {
-  // A TransformStamped takes at least its 56-byte Transform.
-  m.transforms.resize(r.ReadSequenceLength(56));
-  for (TransformStamped& t : m.transforms) Deserialize(r, t);
-}
-void Deserialize(CdrReader& r, HallReadings& m) {
-  Deserialize(r, m.header);
-  m.lsb_mt = r.ReadF32();
-  r.ReadSequence(m.bx_lsb);
-  r.ReadSequence(m.by_lsb);
-  r.ReadSequence(m.bz_lsb);
-}
-void Deserialize(CdrReader& r, WhiskerTruth& m) {
-  Deserialize(r, m.header);
-  m.tip_robot.resize(r.ReadSequenceLength(24));  // Point = 3 float64
-  for (Point& p : m.tip_robot) Deserialize(r, p);
-  r.ReadSequence(m.deflection_x_rad);
-  r.ReadSequence(m.deflection_y_rad);
-  r.ReadSequence(m.in_contact);
-}
-
 // ------------------------------------------------------------- ros2msg text
 
 namespace {
@@ -226,89 +31,119 @@ namespace {
 // are those of ros2/common_interfaces (formats.md 8); the long upstream
 // comments are left out, they do not affect decoding. Complex field types are
 // written package-qualified so no reader has to resolve relative names.
+// One table per group of packages; MsgTexts() joins them.
+struct NamedMsgText {
+  const char* name;  // "pkg/Type"
+  const char* text;
+};
+
+// builtin_interfaces and std_msgs.
+constexpr NamedMsgText kStdMsgTexts[] = {
+    {"builtin_interfaces/Time",
+     "int32 sec\n"
+     "uint32 nanosec\n"},
+    {"std_msgs/Header",
+     "builtin_interfaces/Time stamp\n"
+     "string frame_id\n"},
+};
+
+constexpr NamedMsgText kGeometryMsgTexts[] = {
+    {"geometry_msgs/Point",
+     "float64 x\n"
+     "float64 y\n"
+     "float64 z\n"},
+    {"geometry_msgs/Vector3",
+     "float64 x\n"
+     "float64 y\n"
+     "float64 z\n"},
+    {"geometry_msgs/Quaternion",
+     "float64 x 0\n"
+     "float64 y 0\n"
+     "float64 z 0\n"
+     "float64 w 1\n"},
+    {"geometry_msgs/Pose",
+     "geometry_msgs/Point position\n"
+     "geometry_msgs/Quaternion orientation\n"},
+    {"geometry_msgs/Twist",
+     "geometry_msgs/Vector3 linear\n"
+     "geometry_msgs/Vector3 angular\n"},
+    {"geometry_msgs/PoseWithCovariance",
+     "geometry_msgs/Pose pose\n"
+     "# Row-major 6x6 over (x, y, z, rotation about X, Y, Z).\n"
+     "float64[36] covariance\n"},
+    {"geometry_msgs/TwistWithCovariance",
+     "geometry_msgs/Twist twist\n"
+     "# Row-major 6x6 over (x, y, z, rotation about X, Y, Z).\n"
+     "float64[36] covariance\n"},
+    {"geometry_msgs/PoseStamped",
+     "std_msgs/Header header\n"
+     "geometry_msgs/Pose pose\n"},
+    {"geometry_msgs/Transform",
+     "geometry_msgs/Vector3 translation\n"
+     "geometry_msgs/Quaternion rotation\n"},
+    {"geometry_msgs/TransformStamped",
+     "std_msgs/Header header\n"
+     "string child_frame_id\n"
+     "geometry_msgs/Transform transform\n"},
+};
+
+// nav_msgs, sensor_msgs and tf2_msgs.
+constexpr NamedMsgText kNavSensorTfMsgTexts[] = {
+    {"nav_msgs/Odometry",
+     "# Pose in header.frame_id, twist in child_frame_id.\n"
+     "std_msgs/Header header\n"
+     "string child_frame_id\n"
+     "geometry_msgs/PoseWithCovariance pose\n"
+     "geometry_msgs/TwistWithCovariance twist\n"},
+    {"sensor_msgs/Imu",
+     "# covariance[0] = -1: that quantity has no estimate (REP-145).\n"
+     "std_msgs/Header header\n"
+     "geometry_msgs/Quaternion orientation\n"
+     "float64[9] orientation_covariance\n"
+     "geometry_msgs/Vector3 angular_velocity\n"
+     "float64[9] angular_velocity_covariance\n"
+     "geometry_msgs/Vector3 linear_acceleration\n"
+     "float64[9] linear_acceleration_covariance\n"},
+    {"sensor_msgs/JointState",
+     "std_msgs/Header header\n"
+     "string[] name\n"
+     "float64[] position\n"
+     "float64[] velocity\n"
+     "float64[] effort\n"},
+    {"tf2_msgs/TFMessage", "geometry_msgs/TransformStamped[] transforms\n"},
+};
+
+// Our own messages.
+constexpr NamedMsgText kWhiskerbenchMsgTexts[] = {
+    {"whiskerbench_msgs/HallReadings",
+     "# whiskerbench_msgs/msg/HallReadings: raw TLV493D readings of all whiskers, one frame\n"
+     "std_msgs/Header header\n"
+     "float32 lsb_mt          # field per LSB [mT] (0.098 mT for 12-bit readout)\n"
+     "int16[] bx_lsb          # per whisker, in each sensor's own frame\n"
+     "int16[] by_lsb\n"
+     "int16[] bz_lsb\n"},
+    {"whiskerbench_msgs/WhiskerTruth",
+     "# whiskerbench_msgs/msg/WhiskerTruth: simulation ground truth per whisker (for testing "
+     "only)\n"
+     "std_msgs/Header header\n"
+     "geometry_msgs/Point[] tip_robot   # tip position in base_link [m]\n"
+     "float32[] deflection_x_rad        # mast deflection about the whisker frame x axis\n"
+     "float32[] deflection_y_rad\n"
+     "bool[] in_contact\n"},
+};
+
 const std::map<std::string, std::string, std::less<>>& MsgTexts() {
-  static const std::map<std::string, std::string, std::less<>> texts = {
-      {"builtin_interfaces/Time",
-       "int32 sec\n"
-       "uint32 nanosec\n"},
-      {"std_msgs/Header",
-       "builtin_interfaces/Time stamp\n"
-       "string frame_id\n"},
-      {"geometry_msgs/Point",
-       "float64 x\n"
-       "float64 y\n"
-       "float64 z\n"},
-      {"geometry_msgs/Vector3",
-       "float64 x\n"
-       "float64 y\n"
-       "float64 z\n"},
-      {"geometry_msgs/Quaternion",
-       "float64 x 0\n"
-       "float64 y 0\n"
-       "float64 z 0\n"
-       "float64 w 1\n"},
-      {"geometry_msgs/Pose",
-       "geometry_msgs/Point position\n"
-       "geometry_msgs/Quaternion orientation\n"},
-      {"geometry_msgs/Twist",
-       "geometry_msgs/Vector3 linear\n"
-       "geometry_msgs/Vector3 angular\n"},
-      {"geometry_msgs/PoseWithCovariance",
-       "geometry_msgs/Pose pose\n"
-       "# Row-major 6x6 over (x, y, z, rotation about X, Y, Z).\n"
-       "float64[36] covariance\n"},
-      {"geometry_msgs/TwistWithCovariance",
-       "geometry_msgs/Twist twist\n"
-       "# Row-major 6x6 over (x, y, z, rotation about X, Y, Z).\n"
-       "float64[36] covariance\n"},
-      {"geometry_msgs/PoseStamped",
-       "std_msgs/Header header\n"
-       "geometry_msgs/Pose pose\n"},
-      {"geometry_msgs/Transform",
-       "geometry_msgs/Vector3 translation\n"
-       "geometry_msgs/Quaternion rotation\n"},
-      {"geometry_msgs/TransformStamped",
-       "std_msgs/Header header\n"
-       "string child_frame_id\n"
-       "geometry_msgs/Transform transform\n"},
-      {"nav_msgs/Odometry",
-       "# Pose in header.frame_id, twist in child_frame_id.\n"
-       "std_msgs/Header header\n"
-       "string child_frame_id\n"
-       "geometry_msgs/PoseWithCovariance pose\n"
-       "geometry_msgs/TwistWithCovariance twist\n"},
-      {"sensor_msgs/Imu",
-       "# covariance[0] = -1: that quantity has no estimate (REP-145).\n"
-       "std_msgs/Header header\n"
-       "geometry_msgs/Quaternion orientation\n"
-       "float64[9] orientation_covariance\n"
-       "geometry_msgs/Vector3 angular_velocity\n"
-       "float64[9] angular_velocity_covariance\n"
-       "geometry_msgs/Vector3 linear_acceleration\n"
-       "float64[9] linear_acceleration_covariance\n"},
-      {"sensor_msgs/JointState",
-       "std_msgs/Header header\n"
-       "string[] name\n"
-       "float64[] position\n"
-       "float64[] velocity\n"
-       "float64[] effort\n"},
-      {"tf2_msgs/TFMessage", "geometry_msgs/TransformStamped[] transforms\n"},
-      {"whiskerbench_msgs/HallReadings",
-       "# whiskerbench_msgs/msg/HallReadings: raw TLV493D readings of all whiskers, one frame\n"
-       "std_msgs/Header header\n"
-       "float32 lsb_mt          # field per LSB [mT] (0.098 mT for 12-bit readout)\n"
-       "int16[] bx_lsb          # per whisker, in each sensor's own frame\n"
-       "int16[] by_lsb\n"
-       "int16[] bz_lsb\n"},
-      {"whiskerbench_msgs/WhiskerTruth",
-       "# whiskerbench_msgs/msg/WhiskerTruth: simulation ground truth per whisker (for testing "
-       "only)\n"
-       "std_msgs/Header header\n"
-       "geometry_msgs/Point[] tip_robot   # tip position in base_link [m]\n"
-       "float32[] deflection_x_rad        # mast deflection about the whisker frame x axis\n"
-       "float32[] deflection_y_rad\n"
-       "bool[] in_contact\n"},
-  };
+  static const std::map<std::string, std::string, std::less<>> texts = [] {
+    std::map<std::string, std::string, std::less<>> map;
+    const auto add = [&map](const auto& group) {
+      for (const NamedMsgText& t : group) map.emplace(t.name, t.text);
+    };
+    add(kStdMsgTexts);
+    add(kGeometryMsgTexts);
+    add(kNavSensorTfMsgTexts);
+    add(kWhiskerbenchMsgTexts);
+    return map;
+  }();
   return texts;
 }
 

@@ -150,58 +150,136 @@ struct WhiskerTruth {
   std::vector<bool> in_contact;
 };
 
-// CDR payload writers/readers, fields in .msg order (formats.md 8).
-void Serialize(CdrWriter& writer, const Time& msg);
-void Serialize(CdrWriter& writer, const Header& msg);
-void Serialize(CdrWriter& writer, const Point& msg);
-void Serialize(CdrWriter& writer, const Vector3& msg);
-void Serialize(CdrWriter& writer, const Quaternion& msg);
-void Serialize(CdrWriter& writer, const Pose& msg);
-void Serialize(CdrWriter& writer, const Twist& msg);
-void Serialize(CdrWriter& writer, const PoseWithCovariance& msg);
-void Serialize(CdrWriter& writer, const TwistWithCovariance& msg);
-void Serialize(CdrWriter& writer, const PoseStamped& msg);
-void Serialize(CdrWriter& writer, const Transform& msg);
-void Serialize(CdrWriter& writer, const TransformStamped& msg);
-void Serialize(CdrWriter& writer, const Odometry& msg);
-void Serialize(CdrWriter& writer, const Imu& msg);
-void Serialize(CdrWriter& writer, const JointState& msg);
-void Serialize(CdrWriter& writer, const TFMessage& msg);
-void Serialize(CdrWriter& writer, const HallReadings& msg);
-void Serialize(CdrWriter& writer, const WhiskerTruth& msg);
-
-void Deserialize(CdrReader& reader, Time& msg);
-void Deserialize(CdrReader& reader, Header& msg);
-void Deserialize(CdrReader& reader, Point& msg);
-void Deserialize(CdrReader& reader, Vector3& msg);
-void Deserialize(CdrReader& reader, Quaternion& msg);
-void Deserialize(CdrReader& reader, Pose& msg);
-void Deserialize(CdrReader& reader, Twist& msg);
-void Deserialize(CdrReader& reader, PoseWithCovariance& msg);
-void Deserialize(CdrReader& reader, TwistWithCovariance& msg);
-void Deserialize(CdrReader& reader, PoseStamped& msg);
-void Deserialize(CdrReader& reader, Transform& msg);
-void Deserialize(CdrReader& reader, TransformStamped& msg);
-void Deserialize(CdrReader& reader, Odometry& msg);
-void Deserialize(CdrReader& reader, Imu& msg);
-void Deserialize(CdrReader& reader, JointState& msg);
-void Deserialize(CdrReader& reader, TFMessage& msg);
-void Deserialize(CdrReader& reader, HallReadings& msg);
-void Deserialize(CdrReader& reader, WhiskerTruth& msg);
+// The fields of each message in .msg order (formats.md 8), listed once for
+// both directions: Fields(CdrWriteArchive&, msg) writes them,
+// Fields(CdrReadArchive&, msg) reads them (cdr.h).
+template <class Archive>
+void Fields(Archive& a, Time& m) {
+  a.Value(m.sec);
+  a.Value(m.nanosec);
+}
+template <class Archive>
+void Fields(Archive& a, Header& m) {
+  Fields(a, m.stamp);
+  a.Value(m.frame_id);
+}
+template <class Archive>
+void Fields(Archive& a, Point& m) {
+  a.Value(m.x);
+  a.Value(m.y);
+  a.Value(m.z);
+}
+template <class Archive>
+void Fields(Archive& a, Vector3& m) {
+  a.Value(m.x);
+  a.Value(m.y);
+  a.Value(m.z);
+}
+template <class Archive>
+void Fields(Archive& a, Quaternion& m) {
+  a.Value(m.x);
+  a.Value(m.y);
+  a.Value(m.z);
+  a.Value(m.w);
+}
+template <class Archive>
+void Fields(Archive& a, Pose& m) {
+  Fields(a, m.position);
+  Fields(a, m.orientation);
+}
+template <class Archive>
+void Fields(Archive& a, Twist& m) {
+  Fields(a, m.linear);
+  Fields(a, m.angular);
+}
+template <class Archive>
+void Fields(Archive& a, PoseWithCovariance& m) {
+  Fields(a, m.pose);
+  a.FixedArray(m.covariance);
+}
+template <class Archive>
+void Fields(Archive& a, TwistWithCovariance& m) {
+  Fields(a, m.twist);
+  a.FixedArray(m.covariance);
+}
+template <class Archive>
+void Fields(Archive& a, PoseStamped& m) {
+  Fields(a, m.header);
+  Fields(a, m.pose);
+}
+template <class Archive>
+void Fields(Archive& a, Transform& m) {
+  Fields(a, m.translation);
+  Fields(a, m.rotation);
+}
+template <class Archive>
+void Fields(Archive& a, TransformStamped& m) {
+  Fields(a, m.header);
+  a.Value(m.child_frame_id);
+  Fields(a, m.transform);
+}
+template <class Archive>
+void Fields(Archive& a, Odometry& m) {
+  Fields(a, m.header);
+  a.Value(m.child_frame_id);
+  Fields(a, m.pose);
+  Fields(a, m.twist);
+}
+template <class Archive>
+void Fields(Archive& a, Imu& m) {
+  Fields(a, m.header);
+  Fields(a, m.orientation);
+  a.FixedArray(m.orientation_covariance);
+  Fields(a, m.angular_velocity);
+  a.FixedArray(m.angular_velocity_covariance);
+  Fields(a, m.linear_acceleration);
+  a.FixedArray(m.linear_acceleration_covariance);
+}
+template <class Archive>
+void Fields(Archive& a, JointState& m) {
+  Fields(a, m.header);
+  a.Sequence(m.name);
+  a.Sequence(m.position);
+  a.Sequence(m.velocity);
+  a.Sequence(m.effort);
+}
+template <class Archive>
+void Fields(Archive& a, TFMessage& m) {
+  a.Messages(m.transforms, 56);  // a TransformStamped takes at least its 56-byte Transform
+}
+template <class Archive>
+void Fields(Archive& a, HallReadings& m) {
+  Fields(a, m.header);
+  a.Value(m.lsb_mt);
+  a.Sequence(m.bx_lsb);
+  a.Sequence(m.by_lsb);
+  a.Sequence(m.bz_lsb);
+}
+template <class Archive>
+void Fields(Archive& a, WhiskerTruth& m) {
+  Fields(a, m.header);
+  a.Messages(m.tip_robot, 24);  // Point = 3 float64
+  a.Sequence(m.deflection_x_rad);
+  a.Sequence(m.deflection_y_rad);
+  a.Sequence(m.in_contact);
+}
 
 // A complete CDR message: encapsulation header + payload.
 template <typename Msg>
 std::vector<uint8_t> SerializeMessage(const Msg& msg) {
   CdrWriter writer;
-  Serialize(writer, msg);
+  CdrWriteArchive archive(writer);
+  // Fields() takes the message mutable for the read archive; this one only reads it.
+  Fields(archive, const_cast<Msg&>(msg));
   return writer.TakeBytes();
 }
 
 template <typename Msg>
 Msg DeserializeMessage(const uint8_t* data, size_t size) {
   CdrReader reader(data, size);
+  CdrReadArchive archive(reader);
   Msg msg;
-  Deserialize(reader, msg);
+  Fields(archive, msg);
   return msg;
 }
 template <typename Msg>

@@ -17,7 +17,6 @@ namespace {
 using dataset_format::kReservedMetadataKeys;
 using dataset_format::WhiskerFrameId;
 
-
 // QoS as rosbag2 stores it (formats.md 9): "" = default; /tf_static is
 // latched (durability 1 = transient_local) so late subscribers get it.
 constexpr const char* kTransientLocalQos =
@@ -94,6 +93,97 @@ std::string WhiskerLayoutJson(const std::array<WhiskerMount, kNumWhiskers>& moun
          {"mast_length_m", mounts[i].mast_length_m}});
   }
   return nlohmann::json{{"parent_frame_id", "base_link"}, {"whiskers", whiskers}}.dump();
+}
+
+// ------------------------------------------------- one frame's messages
+
+// Ground truth: exact, so all covariances are 0.
+ros::Odometry GroundTruthOdometry(const SimFrame& frame, const ros::Time& stamp) {
+  ros::Odometry truth;
+  truth.header = {stamp, "world"};
+  truth.child_frame_id = "base_link_gt";
+  truth.pose.pose = ToPose(frame.T_world_robot);
+  truth.twist.twist = {ToVector3(frame.v_robot_mps), ToVector3(frame.w_robot_radps)};
+  return truth;
+}
+
+// Odometry: pose covariance is not modelled (0) except the unobserved
+// z/roll/pitch; twist has the RM3 kinematic variances (physics.md 11.1).
+ros::Odometry WheelOdometry(const SimFrame& frame, const ros::Time& stamp) {
+  ros::Odometry odom;
+  odom.header = {stamp, "odom"};
+  odom.child_frame_id = "base_link";
+  odom.pose.pose = ToPose(frame.T_odom_robot);
+  odom.pose.covariance = DiagonalCovariance6(
+      {0, 0, kNotObservedVariance, kNotObservedVariance, kNotObservedVariance, 0});
+  odom.twist.twist = {ToVector3(frame.odom_v_robot_mps), ToVector3(frame.odom_w_robot_radps)};
+  odom.twist.covariance =
+      DiagonalCovariance6({kOdomVxVariance, kOdomVyVariance, kNotObservedVariance,
+                           kNotObservedVariance, kNotObservedVariance, kOdomWzVariance});
+  return odom;
+}
+
+// IMU: no orientation estimate, marked by covariance[0] = -1 (REP-145).
+ros::Imu ImuMessage(const SimFrame& frame, const ros::Time& stamp) {
+  ros::Imu imu;
+  imu.header = {stamp, "base_link"};
+  imu.orientation_covariance[0] = -1;
+  imu.angular_velocity = ToVector3(frame.gyro_radps);
+  imu.angular_velocity_covariance = DiagonalCovariance3(kGyroVariance);
+  imu.linear_acceleration = ToVector3(frame.accel_mps2);
+  imu.linear_acceleration_covariance = DiagonalCovariance3(kAccelVariance);
+  return imu;
+}
+
+ros::JointState ScrewJointStates(const SimFrame& frame, const ros::Time& stamp) {
+  ros::JointState screws;
+  screws.header = {stamp, ""};  // joint states carry no frame
+  screws.name.assign(kScrewNames.begin(), kScrewNames.end());
+  screws.position.assign(frame.screw_angle_rad.begin(), frame.screw_angle_rad.end());
+  screws.velocity.assign(frame.screw_meas_radps.begin(), frame.screw_meas_radps.end());
+  return screws;
+}
+
+ros::JointState ScrewCommand(const SimFrame& frame, const ros::Time& stamp) {
+  ros::JointState command;
+  command.header = {stamp, ""};
+  command.name.assign(kScrewNames.begin(), kScrewNames.end());
+  command.velocity.assign(frame.screw_cmd_radps.begin(), frame.screw_cmd_radps.end());
+  return command;
+}
+
+// Two separate trees: odom -> base_link (what the robot believes) and
+// world -> base_link_gt (truth); SLAM later adds map -> odom.
+ros::TFMessage OdometryTransforms(const SimFrame& frame, const ros::Time& stamp) {
+  ros::TFMessage tf;
+  tf.transforms.push_back(ToTransformStamped({stamp, "odom"}, "base_link", frame.T_odom_robot));
+  tf.transforms.push_back(
+      ToTransformStamped({stamp, "world"}, "base_link_gt", frame.T_world_robot));
+  return tf;
+}
+
+ros::HallReadings HallMessage(const SimFrame& frame, const ros::Time& stamp, float lsb_mT) {
+  ros::HallReadings hall;
+  hall.header = {stamp, "base_link"};  // each reading is in its own whisker_NN sensor frame
+  hall.lsb_mt = lsb_mT;
+  for (int i = 0; i < kNumWhiskers; ++i) {
+    hall.bx_lsb.push_back(frame.hall_lsb[i][0]);
+    hall.by_lsb.push_back(frame.hall_lsb[i][1]);
+    hall.bz_lsb.push_back(frame.hall_lsb[i][2]);
+  }
+  return hall;
+}
+
+ros::WhiskerTruth WhiskerTruthMessage(const SimFrame& frame, const ros::Time& stamp) {
+  ros::WhiskerTruth whiskers;
+  whiskers.header = {stamp, "base_link"};
+  for (int i = 0; i < kNumWhiskers; ++i) {
+    whiskers.tip_robot.push_back(ToPoint(frame.tip_robot_m[i]));
+    whiskers.deflection_x_rad.push_back(static_cast<float>(frame.deflection_rad[i].x()));
+    whiskers.deflection_y_rad.push_back(static_cast<float>(frame.deflection_rad[i].y()));
+    whiskers.in_contact.push_back(frame.in_contact[i]);
+  }
+  return whiskers;
 }
 
 }  // namespace
@@ -202,75 +292,14 @@ void DatasetWriter::Write(const SimFrame& frame) {
   if (!last_stamp_ns_) WriteStaticTransforms(t);
   last_stamp_ns_ = t;
 
-  // Ground truth: exact, so all covariances are 0.
-  ros::Odometry truth;
-  truth.header = {stamp, "world"};
-  truth.child_frame_id = "base_link_gt";
-  truth.pose.pose = ToPose(frame.T_world_robot);
-  truth.twist.twist = {ToVector3(frame.v_robot_mps), ToVector3(frame.w_robot_radps)};
-  Publish(channels_.ground_truth_odom, t, truth);
-
-  // Odometry: pose covariance is not modelled (0) except the unobserved
-  // z/roll/pitch; twist has the RM3 kinematic variances (physics.md 11.1).
-  ros::Odometry odom;
-  odom.header = {stamp, "odom"};
-  odom.child_frame_id = "base_link";
-  odom.pose.pose = ToPose(frame.T_odom_robot);
-  odom.pose.covariance = DiagonalCovariance6(
-      {0, 0, kNotObservedVariance, kNotObservedVariance, kNotObservedVariance, 0});
-  odom.twist.twist = {ToVector3(frame.odom_v_robot_mps), ToVector3(frame.odom_w_robot_radps)};
-  odom.twist.covariance =
-      DiagonalCovariance6({kOdomVxVariance, kOdomVyVariance, kNotObservedVariance,
-                           kNotObservedVariance, kNotObservedVariance, kOdomWzVariance});
-  Publish(channels_.odom, t, odom);
-
-  // IMU: no orientation estimate, marked by covariance[0] = -1 (REP-145).
-  ros::Imu imu;
-  imu.header = {stamp, "base_link"};
-  imu.orientation_covariance[0] = -1;
-  imu.angular_velocity = ToVector3(frame.gyro_radps);
-  imu.angular_velocity_covariance = DiagonalCovariance3(kGyroVariance);
-  imu.linear_acceleration = ToVector3(frame.accel_mps2);
-  imu.linear_acceleration_covariance = DiagonalCovariance3(kAccelVariance);
-  Publish(channels_.imu, t, imu);
-
-  ros::JointState screws;
-  screws.header = {stamp, ""};  // joint states carry no frame
-  screws.name.assign(kScrewNames.begin(), kScrewNames.end());
-  screws.position.assign(frame.screw_angle_rad.begin(), frame.screw_angle_rad.end());
-  screws.velocity.assign(frame.screw_meas_radps.begin(), frame.screw_meas_radps.end());
-  Publish(channels_.screw_joint_states, t, screws);
-
-  ros::JointState command;
-  command.header = {stamp, ""};
-  command.name = screws.name;
-  command.velocity.assign(frame.screw_cmd_radps.begin(), frame.screw_cmd_radps.end());
-  Publish(channels_.screw_command, t, command);
-
-  // Two separate trees: odom -> base_link (what the robot believes) and
-  // world -> base_link_gt (truth); SLAM later adds map -> odom.
-  ros::TFMessage tf;
-  tf.transforms.push_back(ToTransformStamped({stamp, "odom"}, "base_link", frame.T_odom_robot));
-  tf.transforms.push_back(
-      ToTransformStamped({stamp, "world"}, "base_link_gt", frame.T_world_robot));
-  Publish(channels_.tf, t, tf);
-
-  ros::HallReadings hall;
-  hall.header = {stamp, "base_link"};  // each reading is in its own whisker_NN sensor frame
-  hall.lsb_mt = info_.hall_lsb_mT;
-  ros::WhiskerTruth whiskers;
-  whiskers.header = {stamp, "base_link"};
-  for (int i = 0; i < kNumWhiskers; ++i) {
-    hall.bx_lsb.push_back(frame.hall_lsb[i][0]);
-    hall.by_lsb.push_back(frame.hall_lsb[i][1]);
-    hall.bz_lsb.push_back(frame.hall_lsb[i][2]);
-    whiskers.tip_robot.push_back(ToPoint(frame.tip_robot_m[i]));
-    whiskers.deflection_x_rad.push_back(static_cast<float>(frame.deflection_rad[i].x()));
-    whiskers.deflection_y_rad.push_back(static_cast<float>(frame.deflection_rad[i].y()));
-    whiskers.in_contact.push_back(frame.in_contact[i]);
-  }
-  Publish(channels_.hall, t, hall);
-  Publish(channels_.truth, t, whiskers);
+  Publish(channels_.ground_truth_odom, t, GroundTruthOdometry(frame, stamp));
+  Publish(channels_.odom, t, WheelOdometry(frame, stamp));
+  Publish(channels_.imu, t, ImuMessage(frame, stamp));
+  Publish(channels_.screw_joint_states, t, ScrewJointStates(frame, stamp));
+  Publish(channels_.screw_command, t, ScrewCommand(frame, stamp));
+  Publish(channels_.tf, t, OdometryTransforms(frame, stamp));
+  Publish(channels_.hall, t, HallMessage(frame, stamp, info_.hall_lsb_mT));
+  Publish(channels_.truth, t, WhiskerTruthMessage(frame, stamp));
 }
 
 void DatasetWriter::Close() {

@@ -68,6 +68,80 @@ std::string Shorten(std::string_view text) {
                                   : std::string(text.substr(0, kMaxShown)) + "...";
 }
 
+// The 8 fields of a pose line. Split on single spaces: a leading, trailing or
+// doubled space shows up as an empty field, exactly as in evo's
+// csv.reader(delimiter=" ").
+std::array<std::string_view, 8> SplitTumFields(const std::string& path, size_t line_number,
+                                               std::string_view line) {
+  std::array<std::string_view, 8> fields;
+  size_t field_count = 0;
+  bool empty_field = false;
+  size_t begin = 0;
+  while (true) {
+    const size_t end = line.find(' ', begin);
+    const std::string_view field =
+        line.substr(begin, end == std::string_view::npos ? std::string_view::npos : end - begin);
+    if (field.empty()) empty_field = true;
+    if (field_count < fields.size()) fields[field_count] = field;
+    ++field_count;
+    if (end == std::string_view::npos) break;
+    begin = end + 1;
+  }
+  if (field_count != 8 || empty_field) {
+    ThrowAt(path, line_number,
+            std::to_string(field_count) + " space-separated fields" +
+                (empty_field ? " with an empty one (leading, trailing or double space)" : "") +
+                "; expected exactly 8 ('timestamp tx ty tz qx qy qz qw'), single spaces, no "
+                "trailing space");
+  }
+  return fields;
+}
+
+std::array<double, 8> ParseTumValues(const std::string& path, size_t line_number,
+                                     const std::array<std::string_view, 8>& fields) {
+  std::array<double, 8> values;
+  for (size_t k = 0; k < 8; ++k) {
+    if (!ParseDouble(fields[k], values[k])) {
+      ThrowAt(path, line_number,
+              std::string(kTumFieldNames[k]) + " '" + Shorten(fields[k]) +
+                  "' is not a number; expected a decimal number such as 1.25 or -3e-2");
+    }
+    if (!std::isfinite(values[k])) {
+      ThrowAt(path, line_number,
+              std::string(kTumFieldNames[k]) + " is '" + std::string(fields[k]) +
+                  "'; expected a finite number");
+    }
+  }
+  return values;
+}
+
+// The pose of one line's values, after the poses read before it.
+StampedPose TumPose(const std::string& path, size_t line_number,
+                    const std::array<double, 8>& values, const Trajectory& before) {
+  const double stamp_s = values[0];
+  if (!before.empty() && !(stamp_s > before.back().stamp_s)) {
+    std::ostringstream what;
+    what.precision(17);
+    what << "timestamp " << stamp_s << " s is not after the previous one ("
+         << before.back().stamp_s << " s); expected strictly increasing timestamps";
+    ThrowAt(path, line_number, what.str());
+  }
+  Eigen::Quaterniond q(values[7], values[4], values[5], values[6]);  // (w, x, y, z)
+  if (std::abs(q.norm() - 1.0) > kTumQuaternionNormTolerance) {
+    std::ostringstream what;
+    what << "quaternion norm " << q.norm() << "; expected a unit quaternion (within "
+         << kTumQuaternionNormTolerance << ") in the order qx qy qz qw";
+    ThrowAt(path, line_number, what.str());
+  }
+  q.normalize();
+
+  StampedPose pose;
+  pose.stamp_s = stamp_s;
+  pose.T_world_robot.linear() = q.toRotationMatrix();
+  pose.T_world_robot.translation() = Eigen::Vector3d(values[1], values[2], values[3]);
+  return pose;
+}
+
 }  // namespace
 
 void WriteTum(const std::string& path, const Trajectory& trajectory, const std::string& comment) {
@@ -158,68 +232,9 @@ Trajectory ReadTum(const std::string& path) {
       ThrowAt(path, line_number,
               "empty line; expected 'timestamp tx ty tz qx qy qz qw' or a '#' comment");
     }
-
-    // Split on single spaces: a leading, trailing or doubled space shows up
-    // as an empty field, exactly as in evo's csv.reader(delimiter=" ").
-    std::array<std::string_view, 8> fields;
-    size_t field_count = 0;
-    bool empty_field = false;
-    const std::string_view rest(line);
-    size_t begin = 0;
-    while (true) {
-      const size_t end = rest.find(' ', begin);
-      const std::string_view field =
-          rest.substr(begin, end == std::string_view::npos ? std::string_view::npos : end - begin);
-      if (field.empty()) empty_field = true;
-      if (field_count < fields.size()) fields[field_count] = field;
-      ++field_count;
-      if (end == std::string_view::npos) break;
-      begin = end + 1;
-    }
-    if (field_count != 8 || empty_field) {
-      ThrowAt(path, line_number,
-              std::to_string(field_count) + " space-separated fields" +
-                  (empty_field ? " with an empty one (leading, trailing or double space)" : "") +
-                  "; expected exactly 8 ('timestamp tx ty tz qx qy qz qw'), single spaces, no "
-                  "trailing space");
-    }
-
-    std::array<double, 8> values;
-    for (size_t k = 0; k < 8; ++k) {
-      if (!ParseDouble(fields[k], values[k])) {
-        ThrowAt(path, line_number,
-                std::string(kTumFieldNames[k]) + " '" + Shorten(fields[k]) +
-                    "' is not a number; expected a decimal number such as 1.25 or -3e-2");
-      }
-      if (!std::isfinite(values[k])) {
-        ThrowAt(path, line_number,
-                std::string(kTumFieldNames[k]) + " is '" + std::string(fields[k]) +
-                    "'; expected a finite number");
-      }
-    }
-
-    const double stamp_s = values[0];
-    if (!trajectory.empty() && !(stamp_s > trajectory.back().stamp_s)) {
-      std::ostringstream what;
-      what.precision(17);
-      what << "timestamp " << stamp_s << " s is not after the previous one ("
-           << trajectory.back().stamp_s << " s); expected strictly increasing timestamps";
-      ThrowAt(path, line_number, what.str());
-    }
-    Eigen::Quaterniond q(values[7], values[4], values[5], values[6]);  // (w, x, y, z)
-    if (std::abs(q.norm() - 1.0) > kTumQuaternionNormTolerance) {
-      std::ostringstream what;
-      what << "quaternion norm " << q.norm() << "; expected a unit quaternion (within "
-           << kTumQuaternionNormTolerance << ") in the order qx qy qz qw";
-      ThrowAt(path, line_number, what.str());
-    }
-    q.normalize();
-
-    StampedPose pose;
-    pose.stamp_s = stamp_s;
-    pose.T_world_robot.linear() = q.toRotationMatrix();
-    pose.T_world_robot.translation() = Eigen::Vector3d(values[1], values[2], values[3]);
-    trajectory.push_back(pose);
+    const std::array<double, 8> values =
+        ParseTumValues(path, line_number, SplitTumFields(path, line_number, line));
+    trajectory.push_back(TumPose(path, line_number, values, trajectory));
   }
   if (in.bad()) ThrowAt(path, line_number, "read error");
   if (trajectory.empty()) {

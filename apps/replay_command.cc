@@ -46,29 +46,32 @@ void RunReplayCommand(ReplayArgs& args) {
               args.options.configuration.c_str(), args.options.estimator.c_str());
   std::printf("%-6s %12s %12s %10s %14s %14s\n", "loop", "odom_rmse_m", "est_rmse_m", "diff_pct", "odom_central_m",
               "est_central_m");
-  for (size_t k = 0; k < result.odometry_per_loop.size(); ++k) {
-    const ThesisErrors& o = result.odometry_per_loop[k].up_to_loop_end;
-    const ThesisErrors& e = result.estimate_per_loop[k].up_to_loop_end;
+  for (size_t k = 0; k < result.run.per_loop.size(); ++k) {
+    const ThesisErrors& o = result.run.per_loop[k].odometry.up_to_loop_end;
+    const ThesisErrors& e = result.run.per_loop[k].estimate.up_to_loop_end;
     std::printf("%-6zu %12.3f %12.3f %10.1f %14.3f %14.3f\n", k + 1, o.rmse_m, e.rmse_m,
                 ImprovementOverOdometryPercent(o.rmse_m, e.rmse_m), o.centralized_rmse_m, e.centralized_rmse_m);
   }
   std::printf("tips         median %.2f mm, max %.2f mm from the true tips over %zu contacts\n",
-              result.tip_error.median_m * 1e3, result.tip_error.max_m * 1e3, result.tip_error.count);
-  std::printf("map          %zu points in map.pcd\n", result.map_points);
+              result.run.tip_error.median_m * 1e3, result.run.tip_error.max_m * 1e3, result.run.tip_error.count);
+  std::printf("map          %zu points in map.pcd\n", result.run.map_points);
   struct rusage usage;
   ::getrusage(RUSAGE_SELF, &usage);
   std::printf("speed        estimator %.0f frames/s (%.2f s in Process for the whole run, one thread); peak "
               "memory of the replay %.0f MB\n",
               result.estimator_frames_per_s, result.estimator_seconds, usage.ru_maxrss / 1024.0);
-  if (!args.options.faults.empty() || !result.fault_declarations.empty()) {
+  const SensorFaultReport& faults = result.run.sensor_faults;
+  bool declared = false;
+  for (const WhiskerHealth& w : faults.per_whisker) declared = declared || !w.declared.empty();
+  if (!args.options.faults.empty() || declared) {
     std::printf("faults       %zu injected, %lld frame(s) dropped; declared:", args.options.faults.faults.size(),
-                static_cast<long long>(result.dropped_frames));
-    for (const auto& [whisker, declarations] : result.fault_declarations) {
-      for (const SensorHealthMonitor::Declaration& d : declarations) {
-        std::printf(" %d:%s@%.2fs", whisker, d.kind.c_str(), static_cast<double>(d.stamp_ns) * 1e-9);
+                static_cast<long long>(faults.dropped_frames));
+    for (const WhiskerHealth& w : faults.per_whisker) {
+      for (const SensorHealthMonitor::Declaration& d : w.declared) {
+        std::printf(" %d:%s@%.2fs", w.whisker, d.kind.c_str(), static_cast<double>(d.stamp_ns) * 1e-9);
       }
     }
-    std::printf("%s\n", result.fault_declarations.empty() ? " none" : "");
+    std::printf("%s\n", declared ? "" : " none");
   }
 }
 

@@ -1,9 +1,16 @@
 # The replay harness: a dataset through the sensor front end into one
 # estimator, scored against ground truth, written as a run folder.
 add_library(wb_replay
+  dataset_parameters.cc
+  frame_poses.cc
   metrics.cc
+  replay_options.cc
   replay_run.cc
+  run_outputs.cc
+  run_result.cc
+  run_scoring.cc
   run_snapshot.cc
+  sensor_front_end.cc
 )
 target_link_libraries(wb_replay PUBLIC wb_io wb_slam wb_golden wb_robot_model wb_whisker_model wb_common
                       Eigen3::Eigen nlohmann_json::nlohmann_json)

@@ -219,9 +219,10 @@ nlohmann::json RunCalibrationStudy(const CalibrationStudyOptions& options,
     const std::string path = dataset_paths.at(TrackDataset(options, cell.track));
     const ReplayResult result =
         RunReplay(path, replay, phase_dir + "/runs/" + cell.track + "/" + CaseFolder(cell.threshold.name));
-    const nlohmann::json& last = result.json["per_loop"].back();
-    const nlohmann::json& closures = result.json["loop_closures"];
-    const nlohmann::json& statistics = result.json["estimator_statistics"];
+    const nlohmann::json json = ToJson(result.run);
+    const nlohmann::json& last = json["per_loop"].back();
+    const nlohmann::json& closures = json["loop_closures"];
+    const nlohmann::json& statistics = json["estimator_statistics"];
     runs[i] = {{"track", cell.track},
                {"case", cell.threshold.name},
                {"place_threshold", cell.threshold.place_threshold},

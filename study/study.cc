@@ -766,7 +766,7 @@ nlohmann::json RunStudy(const StudyOptions& options, const StudyPlan& plan,
       cached = true;
     } else {
       const ReplayResult result = RunReplay(dataset_paths.at(key), replay, run_dir);
-      results[i] = RunRecord(cell, plan.loops, result.json);
+      results[i] = RunRecord(cell, plan.loops, ToJson(result.run));
       WriteFileAtomically(run_dir + "/cell.json", cell_key.dump(2) + "\n");
     }
     std::lock_guard<std::mutex> lock(mutex);

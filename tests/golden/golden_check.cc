@@ -79,19 +79,19 @@ Actual Regenerate(const std::string& dataset, const std::string& config, const s
   options.configuration = config;
   options.estimator = estimator;
   const std::string run_dir = out_dir + "/run";
-  const ReplayResult result = RunReplay(dataset, options, run_dir);
+  const nlohmann::json result = ToJson(RunReplay(dataset, options, run_dir).run);
   Actual actual;
   actual.trajectory = Subsample(ReadTum(run_dir + "/estimate.tum"));
-  actual.est_rmse_m = result.json["est_rmse_m"];
-  actual.metrics = {{"est_rmse_m", result.json["est_rmse_m"]},
-                    {"odom_rmse_m", result.json["odom_rmse_m"]},
-                    {"difference_pct", result.json["difference_pct"]},
-                    {"per_loop", result.json["per_loop"]},
-                    {"loop_closures", result.json["loop_closures"]},
-                    {"map_points", result.json["map_points"]},
-                    {"dataset_sha256", result.json["dataset"]["sha256"]},
-                    {"estimator_parameters", result.json["estimator_parameters"]},
-                    {"estimator_statistics", result.json["estimator_statistics"]}};
+  actual.est_rmse_m = result["est_rmse_m"];
+  actual.metrics = {{"est_rmse_m", result["est_rmse_m"]},
+                    {"odom_rmse_m", result["odom_rmse_m"]},
+                    {"difference_pct", result["difference_pct"]},
+                    {"per_loop", result["per_loop"]},
+                    {"loop_closures", result["loop_closures"]},
+                    {"map_points", result["map_points"]},
+                    {"dataset_sha256", result["dataset"]["sha256"]},
+                    {"estimator_parameters", result["estimator_parameters"]},
+                    {"estimator_statistics", result["estimator_statistics"]}};
   SnapshotOptions snapshot;
   snapshot.width_px = kSnapshotWidthPx;
   snapshot.height_px = kSnapshotHeightPx;

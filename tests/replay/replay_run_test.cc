@@ -9,6 +9,7 @@
 #include <cmath>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <sstream>
 
 #include "simulator/simulation_dataset.h"
@@ -40,6 +41,15 @@ const SimulatedDataset& LineDataset() {
   return dataset;
 }
 
+// The first fault each whisker's monitor declared.
+std::map<int, std::string> Declared(const RunResult& run) {
+  std::map<int, std::string> declared;
+  for (const WhiskerHealth& w : run.sensor_faults.per_whisker) {
+    if (!w.declared.empty()) declared[w.whisker] = w.declared.front().kind;
+  }
+  return declared;
+}
+
 std::string ReadAll(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
@@ -50,28 +60,29 @@ TEST(Replay, OdometryScoresAgreeWithTheSimulatorsOwnMeasurement) {
   const std::string out = ::testing::TempDir() + "/replay_run_s2";
   ReplayOptions options;
   const ReplayResult result = RunReplay(d.path, options, out);
-  ASSERT_EQ(result.odometry_per_loop.size(), 1u);  // 40 s is inside the first loop
-  EXPECT_NEAR(result.odometry_per_loop.back().up_to_loop_end.rmse_m, d.stats.odom_rmse_at_loop_end_m.back(), 1e-9);
+  ASSERT_EQ(result.run.per_loop.size(), 1u);  // 40 s is inside the first loop
+  EXPECT_NEAR(result.run.per_loop.back().odometry.up_to_loop_end.rmse_m, d.stats.odom_rmse_at_loop_end_m.back(),
+              1e-9);
   // The odometry estimator returns odometry: no improvement, by definition.
-  EXPECT_DOUBLE_EQ(result.json["difference_pct"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(result.run.per_loop.back().difference_pct, 0.0);
   EXPECT_EQ(ReadTum(out + "/estimate.tum").size(), ReadTum(out + "/groundtruth.tum").size());
 }
 
 TEST(Replay, InverseModelPutsContactTipsWithinTwoMillimetresOfTheTruth) {
   const ReplayResult result = RunReplay(LineDataset().path, ReplayOptions{}, ::testing::TempDir() + "/replay_tips");
-  ASSERT_GT(result.tip_error.count, 100u);
-  EXPECT_LT(result.tip_error.median_m, 0.002);
+  ASSERT_GT(result.run.tip_error.count, 100u);
+  EXPECT_LT(result.run.tip_error.median_m, 0.002);
 }
 
 TEST(Replay, MapIsABinaryPcdThatHoldsEveryPoint) {
   const std::string out = ::testing::TempDir() + "/replay_map";
   const ReplayResult result = RunReplay(LineDataset().path, ReplayOptions{}, out);
-  ASSERT_GT(result.map_points, 10u);
+  ASSERT_GT(result.run.map_points, 10u);
   const std::string pcd = ReadAll(out + "/map.pcd");
-  const std::string points_line = "POINTS " + std::to_string(result.map_points) + "\nDATA binary\n";
+  const std::string points_line = "POINTS " + std::to_string(result.run.map_points) + "\nDATA binary\n";
   const size_t data_start = pcd.find(points_line);
   ASSERT_NE(data_start, std::string::npos);
-  EXPECT_EQ(pcd.size(), data_start + points_line.size() + 12 * result.map_points);
+  EXPECT_EQ(pcd.size(), data_start + points_line.size() + 12 * result.run.map_points);
 }
 
 TEST(Replay, FewerWhiskersSeeFewerContacts) {
@@ -79,8 +90,8 @@ TEST(Replay, FewerWhiskersSeeFewerContacts) {
   ReplayOptions n6;
   n6.configuration = "N6";  // 8 whiskers
   const ReplayResult few = RunReplay(LineDataset().path, n6, ::testing::TempDir() + "/replay_n6");
-  EXPECT_LT(few.tip_error.count, s2.tip_error.count);
-  EXPECT_EQ(few.json["enabled_whiskers"].get<int>(), 8);
+  EXPECT_LT(few.run.tip_error.count, s2.run.tip_error.count);
+  EXPECT_EQ(few.run.enabled_whiskers, 8);
 }
 
 TEST(Replay, SplitsARandomTrackIntoTheLoopsTheSimulationDrove) {
@@ -98,10 +109,10 @@ TEST(Replay, SplitsARandomTrackIntoTheLoopsTheSimulationDrove) {
   const SimulationStats stats = Simulate(options, [&](const SimFrame& frame) { writer.Write(frame); });
   writer.Close();
   const ReplayResult result = RunReplay(path, ReplayOptions{}, ::testing::TempDir() + "/replay_random");
-  ASSERT_EQ(result.odometry_per_loop.size(), 2u);
+  ASSERT_EQ(result.run.per_loop.size(), 2u);
   ASSERT_EQ(stats.odom_rmse_at_loop_end_m.size(), 2u);
   for (size_t k = 0; k < 2; ++k) {
-    EXPECT_NEAR(result.odometry_per_loop[k].up_to_loop_end.rmse_m, stats.odom_rmse_at_loop_end_m[k], 1e-9) << k;
+    EXPECT_NEAR(result.run.per_loop[k].odometry.up_to_loop_end.rmse_m, stats.odom_rmse_at_loop_end_m[k], 1e-9) << k;
   }
 }
 
@@ -114,10 +125,9 @@ TEST(Replay, UnknownConfigurationAndEstimatorAreRejected) {
   EXPECT_THROW(RunReplay(LineDataset().path, options, ::testing::TempDir() + "/replay_bad"), std::invalid_argument);
 }
 
-
 TEST(Replay, AHealthyDatasetHasNoSensorDeclaredFaulty) {
   const ReplayResult result = RunReplay(LineDataset().path, ReplayOptions{}, ::testing::TempDir() + "/replay_healthy");
-  EXPECT_TRUE(result.fault_declarations.empty()) << result.json["sensor_faults"].dump();
+  EXPECT_TRUE(Declared(result.run).empty()) << ToJson(result.run)["sensor_faults"].dump();
 }
 
 TEST(Replay, InjectedSensorFaultsAreDeclaredForTheirWhiskersOnlyAndExcluded) {
@@ -125,28 +135,16 @@ TEST(Replay, InjectedSensorFaultsAreDeclaredForTheirWhiskersOnlyAndExcluded) {
   options.faults = ParseSensorFaultPlan("frozen:0@5,zero:1@5,saturated:2@5,array:5@10,dropped:0.05", 9);
   options.faults.faults.push_back({SensorFaultKind::kDrift, 3, 5.0, 0.02});
   const ReplayResult result = RunReplay(LineDataset().path, options, ::testing::TempDir() + "/replay_faults");
-  std::map<int, std::string> declared;
-  for (const auto& [whisker, declarations] : result.fault_declarations) declared[whisker] = declarations.front().kind;
   std::map<int, std::string> expected = {{0, "frozen"}, {1, "zero"}, {2, "saturated"}, {3, "implausible"}};
   for (int w = 40; w < 48; ++w) expected[w] = "zero";
-  EXPECT_EQ(declared, expected) << result.json["sensor_faults"].dump();
+  EXPECT_EQ(Declared(result.run), expected) << ToJson(result.run)["sensor_faults"].dump();
   // Excluded from the moment they were declared to the end: 35 s or 30 s at
   // 100 Hz, less the dropped frames (never read).
-  EXPECT_GT(result.excluded_readings.at(1), 3200);
-  EXPECT_GT(result.excluded_readings.at(45), 2700);
-  EXPECT_NEAR(static_cast<double>(result.dropped_frames), 0.05 * 4000, 60);
-}
-
-TEST(Replay, NormalisesAReadingPerAxisLinearlyOverTheSensorsLinearRange) {
-  HallSensorOptions hall;  // +-130 mT at 0.098 mT per LSB
-  const int16_t clip_lsb = static_cast<int16_t>(std::lround(hall.linear_range_mT / hall.lsb_mT));
-  const NormalisedReading r = NormaliseReading(7, {0, clip_lsb, static_cast<int16_t>(-clip_lsb)}, hall);
-  EXPECT_EQ(r.whisker, 7);
-  EXPECT_FLOAT_EQ(r.field_01[0], 0.5f);
-  EXPECT_NEAR(r.field_01[1], 1.0, 1e-3);
-  EXPECT_NEAR(r.field_01[2], 0.0, 1e-3);
-  const NormalisedReading quarter = NormaliseReading(0, {static_cast<int16_t>(-clip_lsb / 2), 0, 0}, hall);
-  EXPECT_NEAR(quarter.field_01[0], 0.25, 1e-3);
+  std::map<int, int64_t> excluded;
+  for (const WhiskerHealth& w : result.run.sensor_faults.per_whisker) excluded[w.whisker] = w.excluded_readings;
+  EXPECT_GT(excluded.at(1), 3200);
+  EXPECT_GT(excluded.at(45), 2700);
+  EXPECT_NEAR(static_cast<double>(result.run.sensor_faults.dropped_frames), 0.05 * 4000, 60);
 }
 
 TEST(Replay, GivesTheEstimatorTheNormalisedReadingsOfTheEnabledWhiskersAndRecordsItsStatistics) {
@@ -167,12 +165,12 @@ TEST(Replay, GivesTheEstimatorTheNormalisedReadingsOfTheEnabledWhiskersAndRecord
   // candidate scores +infinity and is rejected by recognition).
   options.estimator_parameters = {{"place_threshold", 1.0}};
   const ReplayResult gated = RunReplay(path, options, out);
-  const nlohmann::json& closures = gated.json["loop_closures"];
-  ASSERT_GT(closures["accepted"].get<int>() + closures["rejected"].get<int>(), 0) << "no loop candidate to gate";
-  const nlohmann::json& statistics = gated.json["estimator_statistics"];
+  const LoopClosureScores& closures = gated.run.loop_closures;
+  ASSERT_GT(closures.accepted + closures.rejected, 0) << "no loop candidate to gate";
+  const nlohmann::json& statistics = gated.run.estimator_statistics;
   ASSERT_TRUE(statistics.contains("loop_candidates_rejected_by_place_recognition"));
   EXPECT_EQ(statistics["loop_candidates_rejected_by_place_recognition"].get<int>(), 0);
-  EXPECT_EQ(gated.json["estimator_parameters"]["place_threshold"].get<double>(), 1.0);
+  EXPECT_EQ(gated.run.estimator_parameters["place_threshold"].get<double>(), 1.0);
 }
 
 // Two full loops of the circle: the second meets the first loop's boxes, and
@@ -189,24 +187,24 @@ TEST(Replay, ListsEveryAcceptedLoopClosureWithItsErrorAgainstTheTruth) {
   ReplayOptions options;
   options.estimator = "core";
   const ReplayResult result = RunReplay(path, options, ::testing::TempDir() + "/replay_closures");
-  const nlohmann::json& closures = result.json["loop_closures"];
-  ASSERT_GT(closures["accepted"].get<int>(), 0) << "no loop closed in two loops";
-  ASSERT_EQ(closures["each"].size(), closures["accepted"].get<size_t>());
+  const LoopClosureScores& closures = result.run.loop_closures;
+  ASSERT_GT(closures.accepted, 0) << "no loop closed in two loops";
+  ASSERT_EQ(closures.each.size(), static_cast<size_t>(closures.accepted));
   int beyond = 0;
-  for (const nlohmann::json& c : closures["each"]) {
+  for (const LoopClosureScore& c : closures.each) {
     // From the earlier pass to the later one, a loop of the track apart at least.
-    EXPECT_GT(c["to_s"].get<double>() - c["from_s"].get<double>(), 20.0);
-    EXPECT_GE(c["error_m"].get<double>(), 0.0);
+    EXPECT_GT(c.to_s - c.from_s, 20.0);
+    EXPECT_GE(c.error_m, 0.0);
     // The core's closures are within centimetres and about a degree of the
     // truth (measured: at most 2.5 cm and 1.07 deg), well inside the 0.2 m /
     // 5 deg that make one false.
-    EXPECT_LT(c["error_m"].get<double>(), 0.05);
-    EXPECT_LT(c["error_deg"].get<double>(), 1.5);
-    const bool is_false = c["error_m"].get<double>() > 0.2 || c["error_deg"].get<double>() > 5.0;
-    EXPECT_EQ(c["false"].get<bool>(), is_false);
+    EXPECT_LT(c.error_m, 0.05);
+    EXPECT_LT(c.error_deg, 1.5);
+    const bool is_false = c.error_m > 0.2 || c.error_deg > 5.0;
+    EXPECT_EQ(c.is_false, is_false);
     beyond += is_false;
   }
-  EXPECT_EQ(closures["false"].get<int>(), beyond);
+  EXPECT_EQ(closures.false_accepted, beyond);
 }
 
 }  // namespace

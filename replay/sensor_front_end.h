@@ -1,0 +1,77 @@
+#pragma once
+
+// The replay's sensor front end: recorded frames in, the estimator's input
+// out. Each frame's raw Hall readings get the injected faults first; each
+// enabled unit's calibrated inverse model (calibrated on the dataset's seeded
+// rig sweep, zeroed on the first frames while the robot stands still) turns
+// its reading into a tip point, unless its health monitor finds the reading
+// implausible or the unit faulty.
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "common/record_spool.h"
+#include "io/dataset_reader.h"
+#include "replay/dataset_parameters.h"
+#include "replay/replay_options.h"
+#include "replay/run_result.h"
+#include "robot_model/sim_frame.h"
+#include "robot_model/whisker_configurations.h"
+#include "slam/estimator.h"
+#include "whisker_model/sensor_faults.h"
+#include "whisker_model/whisker_inverse.h"
+
+namespace wb {
+
+class SensorFrontEnd {
+ public:
+  // A frame as the front end passed it on (with its injected faults) and the
+  // estimator's input made of it.
+  using FrameCallback = std::function<void(const SimFrame& frame, const EstimatorFrame& input)>;
+
+  // Calibrates one inverse per whisker enabled in 'mask', with the sensor
+  // model of the dataset's "parameters" metadata (dataset_parameters.h).
+  SensorFrontEnd(const DatasetHeader& header, const WhiskerMask& mask, const ReplayOptions& options);
+
+  // Takes the next recorded frame. The first options.zeroing_frames frames
+  // are held until the units are zeroed on them (dropped ones left out), then
+  // passed on in order; every later frame is passed on at once. Throws
+  // std::runtime_error when every zeroing frame was dropped.
+  void Add(const SimFrame& recorded, const FrameCallback& on_frame);
+
+  // Whole frames the injected faults dropped.
+  int64_t dropped_frames() const { return dropped_frames_; }
+  // Inverse-model tip against the true tip, per contact of an enabled whisker in contact.
+  const RecordSpool<double>& tip_errors_m() const { return tip_errors_m_; }
+  // The faults injected and what the health monitors made of them.
+  SensorFaultReport FaultReport() const;
+
+ private:
+  void ZeroUnits();
+  EstimatorFrame Input(const SimFrame& frame, bool hall_dropped);
+
+  std::array<WhiskerMount, kNumWhiskers> mounts_;
+  int zeroing_frames_;
+  bool detect_faults_;
+  SensorFaultPlan faults_;
+  SensorModel model_;  // the dataset's
+  SensorHealthOptions health_;
+  std::vector<std::unique_ptr<WhiskerInverse>> inverse_;  // per whisker; null when disabled
+  std::vector<SensorHealthMonitor> monitors_;
+  SensorFaultInjector injector_;
+
+  std::vector<SimFrame> rest_frames_;  // held for zeroing
+  std::vector<bool> rest_frame_dropped_;
+  int64_t dropped_frames_ = 0;
+  RecordSpool<double> tip_errors_m_{"tip errors"};
+};
+
+// A raw reading as place recognition takes it (EstimatorFrame::readings): each
+// axis mapped linearly from [-linear range, +linear range] to [0, 1].
+NormalisedReading NormaliseReading(int whisker, const std::array<int16_t, 3>& reading_lsb,
+                                   const HallSensorOptions& hall);
+
+}  // namespace wb

@@ -4,6 +4,7 @@ add_library(wb_replay
   dataset_parameters.cc
   frame_poses.cc
   metrics.cc
+  metrics_options.cc
   replay_options.cc
   replay_run.cc
   run_outputs.cc

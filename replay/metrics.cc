@@ -265,13 +265,8 @@ AssociatedTrajectories AssociateByStamp(const Trajectory& reference, const Traje
                                 std::to_string(reference.size()) + " poses, estimate " +
                                 std::to_string(estimate.size()) + "; expected both non-empty");
   }
-  if (!(options.max_time_difference_s >= 0.0) || !std::isfinite(options.max_time_difference_s) ||
-      !std::isfinite(options.estimate_time_offset_s)) {
-    throw std::invalid_argument(
-        "AssociateByStamp: max_time_difference_s " + std::to_string(options.max_time_difference_s) +
-        ", estimate_time_offset_s " + std::to_string(options.estimate_time_offset_s) +
-        "; expected a finite difference >= 0 and a finite offset");
-  }
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("AssociateByStamp: " + why);
   CheckTimeOrder(reference, "reference");
   CheckTimeOrder(estimate, "estimate");
 
@@ -413,11 +408,8 @@ ApeResult ComputeApe(const Trajectory& reference, const Trajectory& estimate,
 
 ApeResult ComputeApe(const PosePairs& pairs, const ApeOptions& options) {
   if (pairs.size() == 0) throw std::invalid_argument("ComputeApe: no poses; expected at least one pair");
-  if (options.correct_scale && options.alignment == Alignment::kNone) {
-    throw std::invalid_argument(
-        "ComputeApe: correct_scale without alignment (evo's scale-only mode) is not offered; "
-        "expected alignment kSe3 or kSe2 with correct_scale");
-  }
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("ComputeApe: " + why);
   ApeResult result;
   if (options.alignment != Alignment::kNone) {
     const Eigen::Index m = options.alignment == Alignment::kSe3 ? 3 : 2;
@@ -446,10 +438,8 @@ RpeResult ComputeRpe(const Trajectory& reference, const Trajectory& estimate,
 }
 
 RpeResult ComputeRpe(const PosePairs& pairs, const RpeOptions& options) {
-  if (options.delta_frames < 1) {
-    throw std::invalid_argument("ComputeRpe: delta_frames " + std::to_string(options.delta_frames) +
-                                "; expected >= 1");
-  }
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("ComputeRpe: " + why);
   if (pairs.size() <= static_cast<size_t>(options.delta_frames)) {
     throw std::invalid_argument(
         "ComputeRpe: " + std::to_string(pairs.size()) + " poses give no pair at delta_frames " +

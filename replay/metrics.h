@@ -21,6 +21,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "io/trajectory.h"
@@ -58,6 +59,8 @@ struct AssociationOptions {
   double max_time_difference_s = 0.01;
   // Added to every estimate stamp before matching; evo --t_offset default.
   double estimate_time_offset_s = 0.0;
+
+  bool IsValid(std::string* why) const;
 };
 
 // Pose i of 'reference' belongs to pose i of 'estimate'. Stamps are the
@@ -182,6 +185,8 @@ struct ApeOptions {
   // evo --project_to_plane xy: z of both positions set to 0 after alignment,
   // so errors are planar. With kNone this gives thesis eq. 1 per pose.
   bool project_to_xy = false;
+
+  bool IsValid(std::string* why) const;
 };
 
 struct ApeResult {
@@ -214,6 +219,8 @@ struct RpeOptions {
   int delta_frames = 1;
   // false: pairs (0, d), (d, 2d), ...; true: (i, i + d) for every i (evo --all_pairs).
   bool all_pairs = false;
+
+  bool IsValid(std::string* why) const;
 };
 
 struct RpeResult {

@@ -16,7 +16,7 @@
 // length whose pose i belong together (the output of AssociateByStamp), and
 // throw std::invalid_argument on different lengths or no poses. Each also
 // takes the pairs as PosePairs, read in passes: a replay keeps a long run's
-// poses on disk (replay_run.cc), so its memory does not grow with the run.
+// poses on disk (frame_poses.h), so its memory does not grow with the run.
 // Both forms give the same numbers (one implementation).
 
 #include <cstddef>

@@ -90,7 +90,7 @@ std::vector<StudyRunRecord> ReplayCells(const StudyOptions& options, const Study
       cached = true;
     } else {
       const ReplayResult result = RunReplay(dataset_paths.at(key), replay, run_dir);
-      results[i] = StudyRunRecordOfResult(cell, plan.loops, result.json);
+      results[i] = StudyRunRecordOfResult(cell, plan.loops, ToJson(result.run));
       WriteFileAtomically(run_dir + "/cell.json", cell_key.dump(2) + "\n");
     }
     std::lock_guard<std::mutex> lock(mutex);

@@ -2,9 +2,9 @@
 
 #include <stdexcept>
 
-#include "slam/core_estimator.h"
+#include "slam/core/core_estimator.h"
 #include "slam/internal/voxel_map.h"
-#include "slam/thesis_estimator.h"
+#include "slam/thesis/thesis_estimator.h"
 
 namespace wb {
 

@@ -20,7 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "slam/place_recognition.h"
+#include "slam/place_recognition/place_recognition.h"
 
 namespace wb {
 

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "common/record_spool.h"
-#include "slam/se2.h"
+#include "slam/internal/se2.h"
 
 namespace wb {
 namespace internal {

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "slam/se2.h"
+#include "slam/internal/se2.h"
 
 namespace wb {
 namespace internal {

@@ -7,7 +7,7 @@
 #include <memory>
 #include <vector>
 
-#include "slam/se2.h"
+#include "slam/internal/se2.h"
 
 namespace wb {
 namespace internal {

@@ -1,4 +1,4 @@
-#include "slam/core_estimator.h"
+#include "slam/core/core_estimator.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,9 +10,9 @@
 #include "slam/internal/parameters.h"
 #include "slam/internal/pose_graph.h"
 #include "slam/internal/registration.h"
+#include "slam/internal/se2.h"
 #include "slam/internal/voxel_map.h"
-#include "slam/place_recognition.h"
-#include "slam/se2.h"
+#include "slam/place_recognition/place_recognition.h"
 
 namespace wb {
 

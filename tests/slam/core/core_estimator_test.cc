@@ -1,4 +1,4 @@
-#include "slam/core_estimator.h"
+#include "slam/core/core_estimator.h"
 
 #include <gtest/gtest.h>
 

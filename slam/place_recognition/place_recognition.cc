@@ -1,4 +1,4 @@
-#include "slam/place_recognition.h"
+#include "slam/place_recognition/place_recognition.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "slam/thesis_estimator.h"
+#include "slam/thesis/thesis_estimator.h"
 
 #include <algorithm>
 
@@ -6,8 +6,8 @@
 #include "slam/internal/parameters.h"
 #include "slam/internal/pose_graph.h"
 #include "slam/internal/registration.h"
+#include "slam/internal/se2.h"
 #include "slam/internal/voxel_map.h"
-#include "slam/se2.h"
 
 namespace wb {
 

@@ -135,6 +135,23 @@ struct FieldDescription {
   std::string doc;
 };
 
+namespace internal {
+
+class Lister : public PrefixedVisitor<Lister> {
+ public:
+  template <typename T>
+  void operator()(const Field<T>& f) {
+    const char* type = std::is_same_v<T, bool>         ? "bool"
+                       : std::is_integral_v<T>         ? "integer"
+                       : std::is_floating_point_v<T>   ? "number"
+                                                       : "string";
+    fields.push_back({Name(f.name), type, *f.value, std::string(f.doc)});
+  }
+  std::vector<FieldDescription> fields;
+};
+
+}  // namespace internal
+
 // The JSON object of every field's value, by name.
 template <typename Options>
 nlohmann::json FieldsToJson(Options options) {
@@ -162,17 +179,7 @@ void ApplyJsonFields(const nlohmann::json& overrides, const std::string& owner, 
 
 template <typename Options>
 std::vector<FieldDescription> ListFields(Options options) {
-  struct Lister : internal::PrefixedVisitor<Lister> {
-    template <typename T>
-    void operator()(const Field<T>& f) {
-      const char* type = std::is_same_v<T, bool>         ? "bool"
-                         : std::is_integral_v<T>         ? "integer"
-                         : std::is_floating_point_v<T>   ? "number"
-                                                         : "string";
-      fields.push_back({Name(f.name), type, *f.value, std::string(f.doc)});
-    }
-    std::vector<FieldDescription> fields;
-  } lister;
+  internal::Lister lister;
   options.Visit(lister);
   return lister.fields;
 }

@@ -7,22 +7,25 @@
 // map, the graph's heading minus the odometry's is that error, and its recent
 // course gives the drift to expect next: a heading rate (the bias now) and a
 // heading per radian turned (the scale error). Applied to the odometry of a
-// stretch with nothing to touch, it keeps the heading the graph carries round
-// a bare circle from going off by the 10 deg that put the old passes beyond
-// the loop search (docs/performance.md, the 1 km random track).
+// stretch with nothing to touch, it keeps the old passes within the loop
+// search after a bare circle (docs/performance.md, the 1 km random track).
 
+#include <string>
 #include <vector>
+
+#include "common/fields.h"
 
 namespace wb {
 namespace internal {
 
 struct HeadingDriftOptions {
-  // Priors of the MAP fit, so that a window with little turning leaves the
-  // scale near zero rather than trading it against the rate.
-  double rate_prior_sigma_radps = 3e-3;  // the bias walk's 1 sigma after an hour and a half
-  double scale_prior_sigma = 0.015;      // the gyro scale error (odometry.h)
-  double sample_sigma_rad = 0.01;        // heading of a loop-closed node (CoreOptions::loop_sigma_rad)
-  double min_span_s = 60.0;              // of samples before the fit is used
+  double min_span_s = 60.0;  // of samples before the fit is used
+
+  template <class V>
+  void Visit(V& v) {
+    v(WB_FIELD(min_span_s, "time the samples must span before the fit is used"));
+  }
+  bool IsValid(std::string* why) const;
 };
 
 struct HeadingDriftSample {
@@ -38,7 +41,8 @@ struct HeadingDrift {
 };
 
 // correction = a + rate (t - t_last) + per_turn (turned - turned_last), least
-// squares with the priors above; samples in time order.
+// squares with priors on rate and per_turn; samples in time order. Throws
+// std::invalid_argument for options that are not valid.
 HeadingDrift FitHeadingDrift(const std::vector<HeadingDriftSample>& samples, const HeadingDriftOptions& options);
 
 }  // namespace internal

@@ -2,12 +2,31 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+
+#include "slam/internal/option_rules.h"
 
 namespace wb {
 namespace internal {
 
 namespace {
 constexpr int kWhiskersPerArray = 8;  // index = array * 8 + column (whisker_layout.h)
+constexpr double kGroupMaxTravel_m = 0.7;  // events of one edge lie within the whisker field's length (0.525 m)
+constexpr double kGroupMaxTurn_rad = 0.05;  // the robot drives straight while one edge passes
+constexpr double kGroupMinSpread_m = 0.2;  // of the tips' forward coordinates
+constexpr double kMinScale = 0.8;  // plausible true/odometry distance ratios
+constexpr double kMaxScale = 1.25;
+}  // namespace
+
+bool OdometryScaleOptions::IsValid(std::string* why) const {
+  return RequireAtLeast(min_free_frames, 0, "min_free_frames", why) &&
+         RequireAtLeast(group_min_whiskers, 2, "group_min_whiskers", why) &&
+         RequireNotNegative(group_max_rms_m, "group_max_rms_m", why) && RequireAtLeast(min_groups, 1, "min_groups", why);
+}
+
+OdometryScaleEstimator::OdometryScaleEstimator(const OdometryScaleOptions& options) : options_(options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("odometry scale: " + why);
 }
 
 void OdometryScaleEstimator::AddFrame(double forward_step_m, double yaw_rad, const std::vector<int>& touching_whiskers,
@@ -47,7 +66,7 @@ void OdometryScaleEstimator::AddEvent(int group_key, const Event& event, double 
   Group& group = open_groups_[static_cast<size_t>(group_key)];
   const double turn_rad = std::abs(std::remainder(yaw_rad - group.yaw_rad, 2.0 * M_PI));
   if (!group.events.empty() &&
-      (std::abs(event.s_m - group.first_s_m) > options_.group_max_travel_m || turn_rad > options_.group_max_turn_rad)) {
+      (std::abs(event.s_m - group.first_s_m) > kGroupMaxTravel_m || turn_rad > kGroupMaxTurn_rad)) {
     Evaluate(group);
     group.events.clear();
   }
@@ -72,7 +91,7 @@ void OdometryScaleEstimator::Evaluate(const Group& group) {
     min_x = std::min(min_x, e.tip_forward_m);
     max_x = std::max(max_x, e.tip_forward_m);
   }
-  if (max_x - min_x < options_.group_min_spread_m) return;
+  if (max_x - min_x < kGroupMinSpread_m) return;
   double sxx = 0.0, sxs = 0.0;
   for (const Event& e : group.events) {
     sxx += (e.tip_forward_m - mean_x) * (e.tip_forward_m - mean_x);
@@ -81,7 +100,7 @@ void OdometryScaleEstimator::Evaluate(const Group& group) {
   const double slope = sxs / sxx;  // = -1 / scale
   if (!(slope < 0.0)) return;
   const double scale = -1.0 / slope;
-  if (scale < options_.min_scale || scale > options_.max_scale) return;
+  if (scale < kMinScale || scale > kMaxScale) return;
   double sum_r2 = 0.0;
   for (const Event& e : group.events) {
     const double r = e.s_m - (mean_s + slope * (e.tip_forward_m - mean_x));

@@ -11,28 +11,36 @@
 // uniformly scaled loop still closes.
 
 #include <Eigen/Core>
+#include <string>
 #include <vector>
+
+#include "common/fields.h"
 
 namespace wb {
 namespace internal {
 
 struct OdometryScaleOptions {
-  int min_free_frames = 10;         // a whisker free this long before an onset (2 cm at 0.2 m/s): no chatter
-  double group_max_travel_m = 0.7;  // events of one edge lie within the whisker field's length (0.525 m)
-  double group_max_turn_rad = 0.05;  // the robot drives straight while one edge passes
-  int group_min_whiskers = 4;
-  double group_min_spread_m = 0.2;    // of the tips' forward coordinates
-  double group_max_rms_m = 0.01;      // fit residual: one straight edge
-  double min_scale = 0.8;             // plausible true/odometry distance ratios
-  double max_scale = 1.25;
-  // Edges measured before the estimate is used: with the sparse N3 (8-9
-  // edges in 3 loops) the estimate scattered by 4 % and cost more than it gave.
+  int min_free_frames = 10;       // a whisker free this long before an onset (2 cm at 0.2 m/s): no chatter
+  int group_min_whiskers = 4;     // whiskers (of an array's eight) whose events make one edge's fit
+  double group_max_rms_m = 0.01;  // fit residual: one straight edge
+  // Edges measured before the estimate is used: a sparse configuration's few
+  // edges scatter more than they correct (slam/README.md, odometry scale).
   int min_groups = 10;
+
+  template <class V>
+  void Visit(V& v) {
+    v(WB_FIELD(min_free_frames, "frames a whisker is free (or touching) before its onset (or release) counts"));
+    v(WB_FIELD(group_min_whiskers, "fewest whiskers an edge is measured by"));
+    v(WB_FIELD(group_max_rms_m, "largest RMS residual of an edge's fit"));
+    v(WB_FIELD(min_groups, "edges measured before the estimate is used"));
+  }
+  bool IsValid(std::string* why) const;
 };
 
 class OdometryScaleEstimator {
  public:
-  explicit OdometryScaleEstimator(const OdometryScaleOptions& options) : options_(options) {}
+  // Throws std::invalid_argument for options that are not valid.
+  explicit OdometryScaleEstimator(const OdometryScaleOptions& options);
 
   // One frame: the robot's forward odometry displacement since the previous
   // frame [m], the odometry heading [rad], and per whisker index whether it

@@ -12,6 +12,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
+
+#include "slam/internal/option_rules.h"
 
 namespace wb {
 namespace internal {
@@ -160,6 +163,24 @@ struct ScanMatcher2d::Impl {
   pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> icp;
 };
 
+bool Icp2dOptions::IsValid(std::string* why) const {
+  if (max_correspondence_m.empty()) return Require(false, "max_correspondence_m must hold a distance per pass", why);
+  for (const double distance_m : max_correspondence_m) {
+    if (!RequirePositive(distance_m, "max_correspondence_m", why)) return false;
+  }
+  return RequireAtLeast(max_iterations, 1, "max_iterations", why) &&
+         RequirePositive(transformation_epsilon, "transformation_epsilon", why) &&
+         RequirePositive(rotation_epsilon_rad, "rotation_epsilon_rad", why) &&
+         RequirePositive(inlier_distance_m, "inlier_distance_m", why);
+}
+
+bool GicpOptions::IsValid(std::string* why) const {
+  return RequirePositive(max_correspondence_m, "max_correspondence_m", why) &&
+         RequireAtLeast(correspondence_randomness, 1, "correspondence_randomness", why) &&
+         RequireAtLeast(max_iterations, 1, "max_iterations", why) &&
+         RequirePositive(transformation_epsilon, "transformation_epsilon", why);
+}
+
 ScanMatcher2d::ScanMatcher2d(const Cloud& target_m) : impl_(std::make_unique<Impl>()) {
   // An ICP restart far from any fit finding too few correspondences is an
   // expected, checked outcome (not converged), not an error to print.
@@ -177,6 +198,8 @@ ScanMatcher2d::~ScanMatcher2d() = default;
 
 Icp2dResult ScanMatcher2d::Align(const Cloud& source_m, const Se2& T_target_source_guess,
                                  const Icp2dOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("ICP: " + why);
   Icp2dResult result;
   result.T_target_source = T_target_source_guess;
   if (source_m.size() < 3 || impl_->target->size() < 3) return result;
@@ -226,6 +249,8 @@ struct GicpMatcher::Impl {
 };
 
 GicpMatcher::GicpMatcher(const GicpOptions& options) : impl_(std::make_unique<Impl>()) {
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("GICP: " + why);
   impl_->options = options;
   impl_->gicp.setSearchMethodSource(KdTreeSearch::Ptr(new KdTreeSearch));
   impl_->gicp.setSearchMethodTarget(KdTreeSearch::Ptr(new KdTreeSearch));

@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "slam/internal/se2.h"
@@ -22,6 +23,7 @@ struct Icp2dOptions {
   double transformation_epsilon = 1e-8;   // PCL: squared translation step [m^2] that counts as converged
   double rotation_epsilon_rad = 1e-4;     // rotation step that counts as converged
   double inlier_distance_m = 0.03;        // a source point this close to the target after alignment fits
+  bool IsValid(std::string* why) const;
 };
 
 struct Icp2dResult {
@@ -41,6 +43,7 @@ class ScanMatcher2d {
   ScanMatcher2d(const ScanMatcher2d&) = delete;
   ScanMatcher2d& operator=(const ScanMatcher2d&) = delete;
 
+  // Throws std::invalid_argument for options that are not valid.
   Icp2dResult Align(const Cloud& source_m, const Se2& T_target_source_guess, const Icp2dOptions& options);
   // Inlier ratio and RMS distance of 'source_m' placed with 'T_target_source'.
   void Score(const Cloud& source_m, const Se2& T_target_source, double inlier_distance_m, double* inlier_ratio,
@@ -56,6 +59,7 @@ struct GicpOptions {
   int correspondence_randomness = 20;  // k neighbours per covariance
   int max_iterations = 200;
   double transformation_epsilon = 1e-8;
+  bool IsValid(std::string* why) const;
 };
 
 struct GicpResult {
@@ -70,6 +74,7 @@ struct GicpResult {
 // guess, not converged, otherwise.
 class GicpMatcher {
  public:
+  // Throws std::invalid_argument for options that are not valid.
   explicit GicpMatcher(const GicpOptions& options);
   ~GicpMatcher();
   GicpMatcher(const GicpMatcher&) = delete;

@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 #include <vector>
+
+#include "tests/slam/why_invalid.h"
 
 namespace wb {
 namespace internal {
@@ -47,6 +50,15 @@ TEST(HeadingDrift, ASpanShorterThanTheMinimumIsNotFitted) {
   EXPECT_FALSE(drift.fitted);
   EXPECT_EQ(drift.rate_radps, 0.0);
   EXPECT_EQ(drift.per_turn, 0.0);
+}
+
+TEST(HeadingDriftOptions, TheDefaultsAreValid) { EXPECT_EQ(WhyInvalid(HeadingDriftOptions{}), "valid"); }
+
+TEST(HeadingDriftOptions, RefusesANegativeSpan) {
+  HeadingDriftOptions options;
+  options.min_span_s = -1.0;
+  EXPECT_EQ(WhyInvalid(options), "min_span_s must not be negative, got -1");
+  EXPECT_THROW(FitHeadingDrift(Samples(1e-3, 0.01, 100), options), std::invalid_argument);
 }
 
 }  // namespace

@@ -3,39 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdint>
+#include <stdexcept>
+
+#include "tests/slam/internal/brick_cloud.h"
+#include "tests/slam/why_invalid.h"
 
 namespace wb {
 namespace internal {
 namespace {
-
-// What whiskers leave on a brick: tips scattered over the top of a
-// 0.3 x 0.2 m box 0.1 m high and along its four edges, and a strip of a wall
-// face 0.6 m to its side; 'seed' picks the sample (a fixed LCG: the source and
-// the target are different samples of the same brick, as on two passes).
-Cloud BrickCloud(uint32_t seed) {
-  uint32_t state = seed;
-  auto uniform = [&state](double lo, double hi) {
-    state = state * 1664525u + 1013904223u;
-    return lo + (hi - lo) * (state >> 8) / static_cast<double>(1u << 24);
-  };
-  Cloud points;
-  for (int i = 0; i < 200; ++i) points.emplace_back(uniform(-0.15, 0.15), uniform(-0.1, 0.1), 0.1);
-  for (int i = 0; i < 40; ++i) {
-    points.emplace_back(uniform(-0.15, 0.15), -0.1, 0.1);
-    points.emplace_back(uniform(-0.15, 0.15), 0.1, 0.1);
-    points.emplace_back(-0.15, uniform(-0.1, 0.1), 0.1);
-    points.emplace_back(0.15, uniform(-0.1, 0.1), 0.1);
-  }
-  for (int i = 0; i < 60; ++i) points.emplace_back(uniform(-0.2, 0.2), 0.6, uniform(0.12, 0.18));
-  return points;
-}
-
-Cloud Moved(const Cloud& points, const Se2& T) {
-  Cloud out;
-  for (const Eigen::Vector3d& p : points) out.push_back(T * p);
-  return out;
-}
 
 TEST(ScanMatcher2d, RegistrationRecoversAKnownOffsetOnASyntheticBrickCloud) {
   const Cloud target = BrickCloud(1);
@@ -76,6 +51,93 @@ TEST(VoxelDownsample, KeepsOneCentroidPerOccupiedVoxel) {
   const Cloud points = {{0.01, 0.01, 0.01}, {0.03, 0.03, 0.03}, {0.51, 0.01, 0.01}};
   const Cloud filtered = VoxelDownsample(points, 0.1);
   ASSERT_EQ(filtered.size(), 2u);
+}
+
+TEST(Icp2dOptions, TheDefaultsAreValid) { EXPECT_EQ(WhyInvalid(Icp2dOptions{}), "valid"); }
+
+TEST(Icp2dOptions, RefusesNoPasses) {
+  Icp2dOptions o;
+  o.max_correspondence_m.clear();
+  EXPECT_EQ(WhyInvalid(o), "max_correspondence_m must hold a distance per pass");
+}
+
+TEST(Icp2dOptions, RefusesACorrespondenceDistanceThatIsNotPositive) {
+  Icp2dOptions o;
+  o.max_correspondence_m = {0.4, 0.0};
+  EXPECT_EQ(WhyInvalid(o), "max_correspondence_m must be positive, got 0");
+}
+
+TEST(Icp2dOptions, RefusesNoIterations) {
+  Icp2dOptions o;
+  o.max_iterations = 0;
+  EXPECT_EQ(WhyInvalid(o), "max_iterations must be at least 1, got 0");
+}
+
+TEST(Icp2dOptions, RefusesATransformationEpsilonThatIsNotPositive) {
+  Icp2dOptions o;
+  o.transformation_epsilon = 0.0;
+  EXPECT_EQ(WhyInvalid(o), "transformation_epsilon must be positive, got 0");
+}
+
+TEST(Icp2dOptions, RefusesARotationEpsilonThatIsNotPositive) {
+  Icp2dOptions o;
+  o.rotation_epsilon_rad = -1e-4;
+  EXPECT_EQ(WhyInvalid(o), "rotation_epsilon_rad must be positive, got -0.0001");
+}
+
+TEST(Icp2dOptions, RefusesAnInlierDistanceThatIsNotPositive) {
+  Icp2dOptions o;
+  o.inlier_distance_m = 0.0;
+  EXPECT_EQ(WhyInvalid(o), "inlier_distance_m must be positive, got 0");
+}
+
+TEST(ScanMatcher2d, RefusesOptionsThatAreNotValid) {
+  ScanMatcher2d matcher(BrickCloud(1));
+  Icp2dOptions o;
+  o.max_iterations = 0;
+  try {
+    matcher.Align(BrickCloud(2), Se2{}, o);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "ICP: max_iterations must be at least 1, got 0");
+  }
+}
+
+TEST(GicpOptions, TheDefaultsAreValid) { EXPECT_EQ(WhyInvalid(GicpOptions{}), "valid"); }
+
+TEST(GicpOptions, RefusesACorrespondenceDistanceThatIsNotPositive) {
+  GicpOptions o;
+  o.max_correspondence_m = 0.0;
+  EXPECT_EQ(WhyInvalid(o), "max_correspondence_m must be positive, got 0");
+}
+
+TEST(GicpOptions, RefusesNoNeighboursPerCovariance) {
+  GicpOptions o;
+  o.correspondence_randomness = 0;
+  EXPECT_EQ(WhyInvalid(o), "correspondence_randomness must be at least 1, got 0");
+}
+
+TEST(GicpOptions, RefusesNoIterations) {
+  GicpOptions o;
+  o.max_iterations = 0;
+  EXPECT_EQ(WhyInvalid(o), "max_iterations must be at least 1, got 0");
+}
+
+TEST(GicpOptions, RefusesATransformationEpsilonThatIsNotPositive) {
+  GicpOptions o;
+  o.transformation_epsilon = 0.0;
+  EXPECT_EQ(WhyInvalid(o), "transformation_epsilon must be positive, got 0");
+}
+
+TEST(GicpMatcher, RefusesOptionsThatAreNotValid) {
+  GicpOptions o;
+  o.max_iterations = 0;
+  try {
+    GicpMatcher matcher(o);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "GICP: max_iterations must be at least 1, got 0");
+  }
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "common/fields.h"
+
 #include "slam/core/core_estimator.h"
 #include "slam/internal/voxel_map.h"
 #include "slam/thesis/thesis_estimator.h"
@@ -40,7 +42,12 @@ std::unique_ptr<Estimator> MakeEstimator(const std::string& name, double voxel_s
     }
     return MakeOdometryEstimator(voxel_size_m);
   }
-  if (name == "core") return MakeCoreEstimator(voxel_size_m, overrides);
+  if (name == "core") {
+    if (!(voxel_size_m > 0.0)) throw std::invalid_argument("voxel size must be positive");
+    CoreOptions options;
+    ApplyJsonFields(overrides, "estimator 'core'", &options);
+    return MakeCoreEstimator(options, voxel_size_m);
+  }
   if (name == "thesis") return MakeThesisEstimator(voxel_size_m, overrides);
   throw std::invalid_argument("unknown estimator '" + name + "': expected odometry, thesis or core");
 }

@@ -19,9 +19,10 @@ constexpr double kMaxScale = 1.25;
 }  // namespace
 
 bool OdometryScaleOptions::IsValid(std::string* why) const {
-  return RequireAtLeast(min_free_frames, 0, "min_free_frames", why) &&
+  return RequireAtLeast(min_groups, 1, "min_groups", why) &&
          RequireAtLeast(group_min_whiskers, 2, "group_min_whiskers", why) &&
-         RequireNotNegative(group_max_rms_m, "group_max_rms_m", why) && RequireAtLeast(min_groups, 1, "min_groups", why);
+         RequireNotNegative(group_max_rms_m, "group_max_rms_m", why) &&
+         RequireAtLeast(min_free_frames, 0, "min_free_frames", why);
 }
 
 OdometryScaleEstimator::OdometryScaleEstimator(const OdometryScaleOptions& options) : options_(options) {

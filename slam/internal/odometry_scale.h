@@ -20,19 +20,19 @@ namespace wb {
 namespace internal {
 
 struct OdometryScaleOptions {
-  int min_free_frames = 10;       // a whisker free this long before an onset (2 cm at 0.2 m/s): no chatter
-  int group_min_whiskers = 4;     // whiskers (of an array's eight) whose events make one edge's fit
-  double group_max_rms_m = 0.01;  // fit residual: one straight edge
   // Edges measured before the estimate is used: a sparse configuration's few
   // edges scatter more than they correct (slam/README.md, odometry scale).
   int min_groups = 10;
+  int group_min_whiskers = 4;     // whiskers (of an array's eight) whose events make one edge's fit
+  double group_max_rms_m = 0.01;  // fit residual: one straight edge
+  int min_free_frames = 10;       // a whisker free this long before an onset (2 cm at 0.2 m/s): no chatter
 
   template <class V>
   void Visit(V& v) {
-    v(WB_FIELD(min_free_frames, "frames a whisker is free (or touching) before its onset (or release) counts"));
+    v(WB_FIELD(min_groups, "edges measured before the estimate is used"));
     v(WB_FIELD(group_min_whiskers, "fewest whiskers an edge is measured by"));
     v(WB_FIELD(group_max_rms_m, "largest RMS residual of an edge's fit"));
-    v(WB_FIELD(min_groups, "edges measured before the estimate is used"));
+    v(WB_FIELD(min_free_frames, "frames a whisker is free (or touching) before its onset (or release) counts"));
   }
   bool IsValid(std::string* why) const;
 };

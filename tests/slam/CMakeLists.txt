@@ -2,6 +2,17 @@ wb_add_test_program(slam_tests
   SOURCES
     estimator_parameters_test.cc
     core/core_estimator_test.cc
+    core/core_options_test.cc
+    core/heading_drift_tracker_test.cc
+    core/keyframer_test.cc
+    core/loop_candidates_test.cc
+    core/loop_verifier_test.cc
+    core/node_graph_test.cc
+    core/place_gate_test.cc
+    core/pose_graph_options_test.cc
+    core/revisit_merger_test.cc
+    core/scale_tracker_test.cc
+    core/scan_builder_test.cc
     internal/heading_drift_test.cc
     internal/odometry_scale_test.cc
     internal/pose_graph_test.cc

@@ -98,7 +98,7 @@ std::vector<Eigen::Isometry3d> OptimisedTrajectory(const Estimator& estimator) {
 }
 
 std::unique_ptr<Estimator> Replayed(const SyntheticRun& run, const nlohmann::json& overrides) {
-  std::unique_ptr<Estimator> estimator = MakeCoreEstimator(0.01, overrides);
+  std::unique_ptr<Estimator> estimator = MakeEstimator("core", 0.01, overrides);
   for (const EstimatorFrame& frame : run.frames) estimator->Process(frame);
   return estimator;
 }
@@ -260,8 +260,8 @@ TEST(CoreEstimator, APlaceThresholdEveryScoreMeetsLeavesTheGeometrysDecisions) {
 }
 
 TEST(CoreEstimator, ThePlaceTestIsOffByDefaultAndSetByName) {
-  EXPECT_EQ(MakeCoreEstimator(0.01, nlohmann::json::object())->Parameters().at("place_threshold").get<double>(), 0.0);
-  const auto core = MakeCoreEstimator(0.01, {{"place_threshold", 0.05}, {"place_window_frames", 3}});
+  EXPECT_EQ(MakeEstimator("core", 0.01, nlohmann::json::object())->Parameters().at("place_threshold").get<double>(), 0.0);
+  const auto core = MakeEstimator("core", 0.01, {{"place_threshold", 0.05}, {"place_window_frames", 3}});
   EXPECT_DOUBLE_EQ(core->Parameters().at("place_threshold").get<double>(), 0.05);
   EXPECT_EQ(core->Parameters().at("place_window_frames").get<int>(), 3);
 }
@@ -311,7 +311,7 @@ TEST(CoreEstimator, MergingRevisitsStopsThePoseGraphGrowingWithTheRunAndKeepsThe
 
 TEST(CoreEstimator, WithoutContactsTheEstimateIsTheOdometry) {
   const SyntheticRun run = RepeatedPatternRun();
-  std::unique_ptr<Estimator> estimator = MakeCoreEstimator(0.01, nlohmann::json::object());
+  std::unique_ptr<Estimator> estimator = MakeEstimator("core", 0.01, nlohmann::json::object());
   for (EstimatorFrame frame : run.frames) {
     frame.contacts.clear();
     const Eigen::Isometry3d T = estimator->Process(frame);

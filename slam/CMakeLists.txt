@@ -7,7 +7,7 @@ add_subdirectory(core)
 add_subdirectory(thesis)
 
 # The umbrella a user of MakeEstimator or place recognition links.
-add_library(wb_slam estimator.cc)
+add_library(wb_slam estimator.cc odometry_estimator.cc)
 target_include_directories(wb_slam PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wb_slam PUBLIC wb_common Eigen3::Eigen nlohmann_json::nlohmann_json wb_slam_core wb_slam_thesis
                       wb_slam_place_recognition wb_slam_internal)

@@ -3,35 +3,28 @@
 #include <stdexcept>
 
 #include "common/fields.h"
-
 #include "slam/core/core_estimator.h"
-#include "slam/internal/voxel_map.h"
 #include "slam/thesis/thesis_estimator.h"
 
 namespace wb {
 
 namespace {
 
-class OdometryEstimator : public Estimator {
- public:
-  explicit OdometryEstimator(double voxel_size_m) : map_(voxel_size_m) {}
-  std::string name() const override { return "odometry"; }
-  Eigen::Isometry3d Process(const EstimatorFrame& frame) override {
-    for (const TipObservation& tip : frame.contacts) map_.Insert(frame.T_odom_robot * tip.tip_robot_m);
-    return frame.T_odom_robot;
-  }
-  std::vector<Eigen::Vector3d> Map() const override { return map_.Points(); }
+[[noreturn]] void ThrowUnknown(const std::string& name) {
+  throw std::invalid_argument("unknown estimator '" + name + "': expected odometry, thesis or core");
+}
 
- private:
-  internal::VoxelMap map_;
-};
+// The estimator's options, defaults replaced by 'overrides', from its typed factory.
+template <typename Options, typename Factory>
+std::unique_ptr<Estimator> FromJson(const std::string& name, double voxel_size_m, const nlohmann::json& overrides,
+                                    Factory make) {
+  if (!(voxel_size_m > 0.0)) throw std::invalid_argument("voxel size must be positive");
+  Options options;
+  ApplyJsonFields(overrides, "estimator '" + name + "'", &options);
+  return make(options, voxel_size_m);
+}
 
 }  // namespace
-
-std::unique_ptr<Estimator> MakeOdometryEstimator(double voxel_size_m) {
-  if (!(voxel_size_m > 0.0)) throw std::invalid_argument("voxel size must be positive");
-  return std::make_unique<OdometryEstimator>(voxel_size_m);
-}
 
 std::unique_ptr<Estimator> MakeEstimator(const std::string& name, double voxel_size_m,
                                          const nlohmann::json& overrides) {
@@ -42,14 +35,16 @@ std::unique_ptr<Estimator> MakeEstimator(const std::string& name, double voxel_s
     }
     return MakeOdometryEstimator(voxel_size_m);
   }
-  if (name == "core") {
-    if (!(voxel_size_m > 0.0)) throw std::invalid_argument("voxel size must be positive");
-    CoreOptions options;
-    ApplyJsonFields(overrides, "estimator 'core'", &options);
-    return MakeCoreEstimator(options, voxel_size_m);
-  }
-  if (name == "thesis") return MakeThesisEstimator(voxel_size_m, overrides);
-  throw std::invalid_argument("unknown estimator '" + name + "': expected odometry, thesis or core");
+  if (name == "core") return FromJson<CoreOptions>(name, voxel_size_m, overrides, MakeCoreEstimator);
+  if (name == "thesis") return FromJson<ThesisOptions>(name, voxel_size_m, overrides, MakeThesisEstimator);
+  ThrowUnknown(name);
+}
+
+std::vector<FieldDescription> EstimatorParameterList(const std::string& estimator) {
+  if (estimator == "odometry") return {};
+  if (estimator == "core") return ListFields(CoreOptions{});
+  if (estimator == "thesis") return ListFields(ThesisOptions{});
+  ThrowUnknown(estimator);
 }
 
 }  // namespace wb

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "common/fields.h"
+
 namespace wb {
 
 // A whisker tip the inverse model puts in contact, in the robot frame.
@@ -76,10 +78,17 @@ class Estimator {
 // baseline every SLAM must beat.
 std::unique_ptr<Estimator> MakeOdometryEstimator(double voxel_size_m);
 
-// "odometry", "core" (core_estimator.h) or "thesis" (thesis_estimator.h); `overrides` replaces parameters of the estimator's options by
-// name (a JSON object). Throws std::invalid_argument for an unknown or unbuilt
-// estimator and for an override the estimator does not have.
+// "odometry", "core" (core/core_estimator.h) or "thesis" (thesis/thesis_estimator.h);
+// `overrides` replaces parameters of the estimator's options by name (a JSON
+// object). Throws std::invalid_argument for an unknown estimator, for an
+// override the estimator does not have and for options that are not valid.
+// The typed factories beside it (MakeCoreEstimator, MakeThesisEstimator) take the options themselves.
 std::unique_ptr<Estimator> MakeEstimator(const std::string& name, double voxel_size_m,
                                          const nlohmann::json& overrides = nlohmann::json::object());
+
+// Every parameter of the estimator, as `overrides` names it: type, default
+// and what it is ("odometry" has none). Throws std::invalid_argument for an
+// unknown estimator.
+std::vector<FieldDescription> EstimatorParameterList(const std::string& estimator);
 
 }  // namespace wb

@@ -1,9 +1,10 @@
 #include "slam/thesis/thesis_estimator.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "slam/internal/keyframe_correction.h"
-#include "slam/internal/parameters.h"
+#include "slam/internal/option_rules.h"
 #include "slam/internal/pose_graph.h"
 #include "slam/internal/registration.h"
 #include "slam/internal/se2.h"
@@ -11,30 +12,31 @@
 
 namespace wb {
 
+bool ThesisOptions::IsValid(std::string* why) const {
+  using internal::RequireAtLeast;
+  using internal::RequireNotNegative;
+  using internal::RequirePositive;
+  return FieldsAreFinite(*this, why) && RequirePositive(trans_for_mapupdate_m, "trans_for_mapupdate_m", why) &&
+         RequireNotNegative(vg_size_for_input_m, "vg_size_for_input_m", why) &&
+         RequireNotNegative(vg_size_for_map_m, "vg_size_for_map_m", why) &&
+         RequireAtLeast(num_targeted_cloud, 1, "num_targeted_cloud", why) &&
+         RequirePositive(gicp_corr_dist_threshold_m, "gicp_corr_dist_threshold_m", why) &&
+         RequireAtLeast(gicp_k_correspondences, 1, "gicp_k_correspondences", why) &&
+         RequireAtLeast(gicp_max_iterations, 1, "gicp_max_iterations", why) &&
+         RequireNotNegative(voxel_leaf_size_m, "voxel_leaf_size_m", why) &&
+         RequireNotNegative(threshold_loop_closure_score_m2, "threshold_loop_closure_score_m2", why) &&
+         RequireNotNegative(distance_loop_closure_m, "distance_loop_closure_m", why) &&
+         RequirePositive(range_of_searching_loop_closure_m, "range_of_searching_loop_closure_m", why) &&
+         RequireAtLeast(search_submap_num, 0, "search_submap_num", why) &&
+         RequireAtLeast(num_adjacent_pose_constraints, 1, "num_adjacent_pose_constraints", why) &&
+         RequirePositive(loop_gicp_corr_dist_m, "loop_gicp_corr_dist_m", why) &&
+         RequireAtLeast(loop_gicp_max_iterations, 1, "loop_gicp_max_iterations", why) &&
+         RequireAtLeast(optimiser_iterations, 0, "optimiser_iterations", why);
+}
+
 namespace {
 
 using internal::Cloud;
-
-std::vector<internal::NamedParameter> Fields(ThesisOptions& o) {
-  return {{"trans_for_mapupdate_m", &o.trans_for_mapupdate_m},
-          {"vg_size_for_input_m", &o.vg_size_for_input_m},
-          {"vg_size_for_map_m", &o.vg_size_for_map_m},
-          {"num_targeted_cloud", &o.num_targeted_cloud},
-          {"gicp_corr_dist_threshold_m", &o.gicp_corr_dist_threshold_m},
-          {"gicp_k_correspondences", &o.gicp_k_correspondences},
-          {"gicp_max_iterations", &o.gicp_max_iterations},
-          {"use_odom", &o.use_odom},
-          {"accumulate_scans", &o.accumulate_scans},
-          {"voxel_leaf_size_m", &o.voxel_leaf_size_m},
-          {"threshold_loop_closure_score_m2", &o.threshold_loop_closure_score_m2},
-          {"distance_loop_closure_m", &o.distance_loop_closure_m},
-          {"range_of_searching_loop_closure_m", &o.range_of_searching_loop_closure_m},
-          {"search_submap_num", &o.search_submap_num},
-          {"num_adjacent_pose_constraints", &o.num_adjacent_pose_constraints},
-          {"loop_gicp_corr_dist_m", &o.loop_gicp_corr_dist_m},
-          {"loop_gicp_max_iterations", &o.loop_gicp_max_iterations},
-          {"optimiser_iterations", &o.optimiser_iterations}};
-}
 
 struct Submap {
   Eigen::Isometry3d T_world_submap = Eigen::Isometry3d::Identity();  // front-end pose, never revised
@@ -124,10 +126,7 @@ class ThesisEstimator : public Estimator {
     return closures;
   }
   int RejectedLoopClosures() const override { return rejected_; }
-  nlohmann::json Parameters() const override {
-    ThesisOptions copy = options_;
-    return internal::ParametersToJson(Fields(copy));
-  }
+  nlohmann::json Parameters() const override { return FieldsToJson(options_); }
 
  private:
   Se2 Correction(const std::vector<Se2>& poses, size_t k) const {
@@ -248,10 +247,10 @@ class ThesisEstimator : public Estimator {
 
 }  // namespace
 
-std::unique_ptr<Estimator> MakeThesisEstimator(double voxel_size_m, const nlohmann::json& overrides) {
+std::unique_ptr<Estimator> MakeThesisEstimator(const ThesisOptions& options, double voxel_size_m) {
   if (!(voxel_size_m > 0.0)) throw std::invalid_argument("voxel size must be positive");
-  ThesisOptions options;
-  internal::ApplyOverrides("thesis", overrides, Fields(options));
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("estimator 'thesis': " + why);
   return std::make_unique<ThesisEstimator>(voxel_size_m, options);
 }
 

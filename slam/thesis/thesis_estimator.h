@@ -9,8 +9,9 @@
 // pose graph with identity information, the front end never corrected.
 
 #include <memory>
-#include <nlohmann/json.hpp>
+#include <string>
 
+#include "common/fields.h"
 #include "slam/estimator.h"
 
 namespace wb {
@@ -43,8 +44,33 @@ struct ThesisOptions {
   double loop_gicp_corr_dist_m = 30.0;             // hard-coded in the back end
   int loop_gicp_max_iterations = 100;              // back-end GICP
   int optimiser_iterations = 10;                   // g2o optimize(10)
+
+  template <class V>
+  void Visit(V& v) {
+    v(WB_FIELD(trans_for_mapupdate_m, "front-end translation between submaps"));
+    v(WB_FIELD(vg_size_for_input_m, "voxel filter of a frame's tips; 0: none"));
+    v(WB_FIELD(vg_size_for_map_m, "voxel filter of a submap's tips"));
+    v(WB_FIELD(num_targeted_cloud, "submaps in the front end's target"));
+    v(WB_FIELD(gicp_corr_dist_threshold_m, "front-end GICP correspondence distance"));
+    v(WB_FIELD(gicp_k_correspondences, "neighbours per GICP covariance"));
+    v(WB_FIELD(gicp_max_iterations, "front-end GICP iterations"));
+    v(WB_FIELD(use_odom, "the odometry motion as the front end's guess"));
+    v(WB_FIELD(accumulate_scans, "a submap holds every scan since the previous one"));
+    v(WB_FIELD(voxel_leaf_size_m, "voxel filter of a loop target"));
+    v(WB_FIELD(threshold_loop_closure_score_m2, "highest GICP fitness score of an accepted loop"));
+    v(WB_FIELD(distance_loop_closure_m, "least travel back to a loop candidate"));
+    v(WB_FIELD(range_of_searching_loop_closure_m, "distance within which a submap is a loop candidate"));
+    v(WB_FIELD(search_submap_num, "submaps either side of the candidate in a loop target"));
+    v(WB_FIELD(num_adjacent_pose_constraints, "edges from each submap to those before it"));
+    v(WB_FIELD(loop_gicp_corr_dist_m, "loop GICP correspondence distance"));
+    v(WB_FIELD(loop_gicp_max_iterations, "loop GICP iterations"));
+    v(WB_FIELD(optimiser_iterations, "pose graph iterations"));
+  }
+  bool IsValid(std::string* why) const;
 };
 
-std::unique_ptr<Estimator> MakeThesisEstimator(double voxel_size_m, const nlohmann::json& overrides);
+// Throws std::invalid_argument for a voxel size that is not positive and for
+// options that are not valid ("estimator 'thesis': " + ThesisOptions::IsValid's why).
+std::unique_ptr<Estimator> MakeThesisEstimator(const ThesisOptions& options, double voxel_size_m);
 
 }  // namespace wb

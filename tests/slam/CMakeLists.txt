@@ -18,5 +18,6 @@ wb_add_test_program(slam_tests
     internal/pose_graph_test.cc
     internal/registration_test.cc
     place_recognition/place_recognition_test.cc
+    thesis/thesis_options_test.cc
   LIBS wb_slam
 )

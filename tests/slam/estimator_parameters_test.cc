@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "slam/estimator.h"
 
@@ -36,6 +37,31 @@ TEST(MakeEstimator, AnUnknownOverrideNamesTheKeyAndTheEstimator) {
 TEST(MakeEstimator, AnOverrideOfTheWrongTypeIsRefused) {
   EXPECT_THROW(MakeEstimator("core", 0.01, {{"scan_min_points", 2.5}}), std::invalid_argument);
   EXPECT_THROW(MakeEstimator("thesis", 0.01, {{"use_odom", 1}}), std::invalid_argument);
+}
+
+TEST(MakeEstimator, OdometryHasNoParametersAndAnUnknownEstimatorIsNamed) {
+  try {
+    MakeEstimator("odometry", 0.01, {{"voxel", 1}});
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "estimator 'odometry' has no parameters; got '{\"voxel\":1}'");
+  }
+  EXPECT_THROW(MakeEstimator("slam", 0.01), std::invalid_argument);
+}
+
+TEST(EstimatorParameterList, GivesNameTypeDefaultAndDocOfEachParameter) {
+  const std::vector<FieldDescription> core = EstimatorParameterList("core");
+  ASSERT_EQ(core.size(), MakeEstimator("core", 0.01)->Parameters().size());
+  EXPECT_EQ(core.front().name, "keyframe_distance_m");
+  EXPECT_EQ(core.front().type, "number");
+  EXPECT_EQ(core.front().value, 0.25);
+  EXPECT_EQ(core.front().doc, "travelled odometry distance per node");
+  const std::vector<FieldDescription> thesis = EstimatorParameterList("thesis");
+  ASSERT_EQ(thesis.size(), MakeEstimator("thesis", 0.01)->Parameters().size());
+  EXPECT_EQ(thesis.back().name, "optimiser_iterations");
+  EXPECT_EQ(thesis.back().type, "integer");
+  EXPECT_TRUE(EstimatorParameterList("odometry").empty());
+  EXPECT_THROW(EstimatorParameterList("slam"), std::invalid_argument);
 }
 
 }  // namespace

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "slam/internal/option_rules.h"
+
 namespace wb {
 
 namespace {
@@ -174,6 +176,28 @@ std::string Number(double v) {
 
 }  // namespace
 
+bool SuperTemplateOptions::IsValid(std::string* why) const {
+  return internal::RequireAtLeast(window_frames, 1, "window_frames", why);
+}
+
+bool TemplateMemoryOptions::IsValid(std::string* why) const {
+  return internal::RequireAtLeast(min_gap, 0, "min_gap", why) &&
+         (std::isfinite(s_thresh) || Require(false, "s_thresh must be a finite number", why));
+}
+
+bool SpinCalibrationOptions::IsValid(std::string* why) const {
+  using internal::Shown;
+  return internal::RequireAtLeast(min_gap, 0, "min_gap", why) &&
+         Require(k1 >= 0.0 && k1 < 1.0, "k1 must be at least 0 and below 1, got " + Shown(k1), why) &&
+         Require(descent_fraction > 0.0 && descent_fraction < 1.0,
+                 "descent_fraction must be above 0 and below 1, got " + Shown(descent_fraction), why) &&
+         internal::RequireNotNegative(descent_fit_low, "descent_fit_low", why) &&
+         Require(descent_fit_high > descent_fit_low && descent_fit_high <= 1.0,
+                 "descent_fit_high must be above descent_fit_low (" + Shown(descent_fit_low) + ") and at most 1, got " +
+                     Shown(descent_fit_high),
+                 why);
+}
+
 int SuperTemplate::ValidSlots() const {
   int n = 0;
   for (const float v : valid) n += v > 0.0f;
@@ -182,7 +206,8 @@ int SuperTemplate::ValidSlots() const {
 
 SuperTemplateBuilder::SuperTemplateBuilder(const SuperTemplateOptions& options)
     : options_(options), window_(static_cast<size_t>(std::max(options.window_frames, 0))) {
-  if (options.window_frames < 1) throw std::invalid_argument("super template: window_frames must be at least 1");
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("super template: " + why);
 }
 
 void SuperTemplateBuilder::AddFrame(const std::vector<NormalisedReading>& readings) {
@@ -218,7 +243,8 @@ double DifferenceScore(const SuperTemplate& a, const SuperTemplate& b) {
 }
 
 TemplateMemory::TemplateMemory(const TemplateMemoryOptions& options) : options_(options) {
-  if (options.min_gap < 0) throw std::invalid_argument("template memory: min_gap must not be negative");
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("template memory: " + why);
 }
 
 TemplateMatch TemplateMemory::Match(const SuperTemplate& query) const {
@@ -292,109 +318,152 @@ SpinThreshold ThresholdFromScores(const std::vector<double>& min_score, int nove
   return t;
 }
 
-SpinCalibration CalibrateFromSpins(const std::vector<SuperTemplate>& templates, const SpinCalibrationOptions& options) {
-  if (options.min_gap < 0 || !(options.k1 >= 0.0 && options.k1 < 1.0) ||
-      !(options.descent_fraction > 0.0 && options.descent_fraction < 1.0) ||
-      !(options.descent_fit_low >= 0.0 && options.descent_fit_low < options.descent_fit_high &&
-        options.descent_fit_high <= 1.0)) {
-    throw std::invalid_argument("spin calibration: min_gap >= 0, 0 <= k1 < 1, 0 < descent_fraction < 1 and "
-                                "0 <= descent_fit_low < descent_fit_high <= 1 expected");
+namespace {
+
+// d(b) of template j against the memory from template `first` on (eq. 2
+// with the gap), the nearest first: it is usually the best, and bounds the rest early.
+class GappedMemory {
+ public:
+  GappedMemory(const std::vector<SuperTemplate>& templates, int gap) : templates_(templates), gap_(gap) {
+    for (const SuperTemplate& t : templates) valid_slots_.push_back(t.ValidSlots());
   }
+
+  double MinScore(int j, int first) const {
+    double best = kInfinity;
+    const SuperTemplate& query = templates_[static_cast<size_t>(j)];
+    for (int i = j - gap_; i >= first; --i) {
+      const int max_common = std::min(valid_slots_[static_cast<size_t>(j)], valid_slots_[static_cast<size_t>(i)]);
+      best = std::min(best, BoundedScore(query, templates_[static_cast<size_t>(i)], max_common, best));
+    }
+    return best;
+  }
+
+ private:
+  const std::vector<SuperTemplate>& templates_;
+  int gap_;
+  std::vector<int> valid_slots_;
+};
+
+// Nothing scored, nothing found: every score infinite, r and the threshold NaN.
+SpinCalibration Unscored(int n) {
   SpinCalibration c;
-  const int n = static_cast<int>(templates.size());
-  const int gap = options.min_gap + 1;  // a template is compared with those at least this many back
   c.min_score.assign(static_cast<size_t>(n), kInfinity);
   c.detection_score.assign(static_cast<size_t>(n), kInfinity);
   c.filtered_score.assign(static_cast<size_t>(n), kNaN);
   c.region.assign(static_cast<size_t>(n), SpinRegion::kUndetermined);
   c.threshold.s_thresh = c.threshold.max_familiar = c.threshold.min_familiar = c.threshold.min_novel = kNaN;
   c.threshold.confidence = kNaN;
+  return c;
+}
 
-  std::vector<int> valid_slots;
-  for (const SuperTemplate& t : templates) valid_slots.push_back(t.ValidSlots());
-  // d(b) of template j against the memory from template `first` on (eq. 2
-  // with the gap), the nearest first: it is usually the best, and bounds the rest early.
-  const auto min_score = [&](int j, int first) {
-    double best = kInfinity;
-    const SuperTemplate& query = templates[static_cast<size_t>(j)];
-    for (int i = j - gap; i >= first; --i) {
-      const int max_common = std::min(valid_slots[static_cast<size_t>(j)], valid_slots[static_cast<size_t>(i)]);
-      best = std::min(best, BoundedScore(query, templates[static_cast<size_t>(i)], max_common, best));
-    }
-    return best;
-  };
+// Marks the calibration failed for this reason; false, to return with.
+bool Fail(const std::string& why, SpinCalibration* c) {
+  c->failed = true;
+  c->reason = why;
+  return false;
+}
 
-  // D, over the whole memory.
+// D, over the whole memory; the first scored template begins the novel region (N1).
+bool ScoreAll(const GappedMemory& memory, SpinCalibration* c) {
+  const int n = static_cast<int>(c->min_score.size());
   for (int j = 0; j < n; ++j) {
-    const double best = min_score(j, 0);
-    c.min_score[static_cast<size_t>(j)] = best;
-    if (!std::isfinite(best)) c.region[static_cast<size_t>(j)] = SpinRegion::kUnscored;
-    else if (c.novel_begin < 0) c.novel_begin = j;
+    const double best = memory.MinScore(j, 0);
+    c->min_score[static_cast<size_t>(j)] = best;
+    if (!std::isfinite(best)) c->region[static_cast<size_t>(j)] = SpinRegion::kUnscored;
+    else if (c->novel_begin < 0) c->novel_begin = j;
   }
-  auto fail = [&c](const std::string& why) {
-    c.failed = true;
-    c.reason = why;
-    return c;
-  };
-  if (c.novel_begin < 0) return fail("no template has a slot in common with one min_gap + 1 or more before it");
+  return c->novel_begin >= 0 ||
+         Fail("no template has a slot in common with one min_gap + 1 or more before it", c);
+}
 
-  // First turn: its detection score is D itself.
-  std::copy(c.min_score.begin(), c.min_score.end(), c.detection_score.begin());
-  const TurnEnd first = DetectTurnEnd(c.detection_score, c.novel_begin, n, options, &c.filtered_score);
+// The first turn's end (F1), its detection score D itself, placed by the
+// familiar level it also measures; the novel region ends gap before it (N2).
+bool FirstTurnEnd(const SpinCalibrationOptions& options, int gap, SpinCalibration* c) {
+  const int n = static_cast<int>(c->min_score.size());
+  std::copy(c->min_score.begin(), c->min_score.end(), c->detection_score.begin());
+  const TurnEnd first = DetectTurnEnd(c->detection_score, c->novel_begin, n, options, &c->filtered_score);
   if (first.detected < 0) {
-    return fail("no end of the first turn: the filtered score never fell below " +
-                Number(1.0 - options.descent_fraction) + " of the novel level");
+    return Fail("no end of the first turn: the filtered score never fell below " +
+                    Number(1.0 - options.descent_fraction) + " of the novel level",
+                c);
   }
-  c.novel_level = first.novel_level;
+  c->novel_level = first.novel_level;
   if (first.detected + 2 * gap > n) {
-    return fail("the recording ends within " + std::to_string(2 * gap) +
-                " templates of the first turn's end: no familiar level to place it by");
+    return Fail("the recording ends within " + std::to_string(2 * gap) +
+                    " templates of the first turn's end: no familiar level to place it by",
+                c);
   }
   std::vector<double> familiar_window;
   for (int j = first.detected + gap; j < first.detected + 2 * gap; ++j) {
-    if (std::isfinite(c.min_score[static_cast<size_t>(j)])) familiar_window.push_back(c.min_score[static_cast<size_t>(j)]);
+    if (std::isfinite(c->min_score[static_cast<size_t>(j)])) familiar_window.push_back(c->min_score[static_cast<size_t>(j)]);
   }
-  if (familiar_window.empty()) return fail("no finite score after the first turn's end");
-  c.familiar_level = Median(familiar_window);
-  c.first_turn_end =
-      PlaceTurnEnd(c.min_score, c.filtered_score, c.novel_begin, n, first.detected, gap, c.familiar_level,
-                   first.novel_level, options);
-  if (c.first_turn_end < 0) return fail("no line fits the descent at the end of the first turn");
-  c.novel_end = c.first_turn_end - gap;
-  if (c.novel_end <= c.novel_begin) return fail("the first turn is too short for min_gap: no novel region");
+  if (familiar_window.empty()) return Fail("no finite score after the first turn's end", c);
+  c->familiar_level = Median(familiar_window);
+  c->first_turn_end = PlaceTurnEnd(c->min_score, c->filtered_score, c->novel_begin, n, first.detected, gap,
+                                   c->familiar_level, first.novel_level, options);
+  if (c->first_turn_end < 0) return Fail("no line fits the descent at the end of the first turn", c);
+  c->novel_end = c->first_turn_end - gap;
+  return c->novel_end > c->novel_begin || Fail("the first turn is too short for min_gap: no novel region", c);
+}
 
-  // Second turn: against its own templates only (eq. 2 over the memory from F1 on).
-  for (int j = c.first_turn_end; j < n; ++j) c.detection_score[static_cast<size_t>(j)] = min_score(j, c.first_turn_end);
-  const TurnEnd second = DetectTurnEnd(c.detection_score, c.first_turn_end, n, options, &c.filtered_score);
+// The second turn's end (F2), against its own templates only (eq. 2 over the
+// memory from F1 on); -1 when not found.
+void SecondTurnEnd(const GappedMemory& memory, const SpinCalibrationOptions& options, int gap, SpinCalibration* c) {
+  const int n = static_cast<int>(c->min_score.size());
+  for (int j = c->first_turn_end; j < n; ++j) c->detection_score[static_cast<size_t>(j)] = memory.MinScore(j, c->first_turn_end);
+  const TurnEnd second = DetectTurnEnd(c->detection_score, c->first_turn_end, n, options, &c->filtered_score);
   if (second.detected >= 0) {
-    c.second_turn_end = PlaceTurnEnd(c.detection_score, c.filtered_score, c.first_turn_end, n, second.detected, gap,
-                                     c.familiar_level, second.novel_level, options);
+    c->second_turn_end = PlaceTurnEnd(c->detection_score, c->filtered_score, c->first_turn_end, n, second.detected,
+                                      gap, c->familiar_level, second.novel_level, options);
   }
+}
 
-  for (int j = c.novel_begin; j < n; ++j) {
-    SpinRegion& region = c.region[static_cast<size_t>(j)];
+// The scored templates' regions from the bounds found.
+void AssignRegions(SpinCalibration* c) {
+  const int n = static_cast<int>(c->region.size());
+  for (int j = c->novel_begin; j < n; ++j) {
+    SpinRegion& region = c->region[static_cast<size_t>(j)];
     if (region == SpinRegion::kUnscored) continue;
-    if (j < c.novel_end) {
+    if (j < c->novel_end) {
       region = SpinRegion::kNovel;
-    } else if (j < c.first_turn_end) {
+    } else if (j < c->first_turn_end) {
       region = SpinRegion::kApproach;
-    } else if (c.second_turn_end >= 0) {
-      region = j < c.second_turn_end ? SpinRegion::kFamiliar : SpinRegion::kAfter;
+    } else if (c->second_turn_end >= 0) {
+      region = j < c->second_turn_end ? SpinRegion::kFamiliar : SpinRegion::kAfter;
     }
   }
-  if (c.second_turn_end < 0) {
-    return fail("no end of the second turn: the filtered score over its own templates never fell below " +
-                Number(1.0 - options.descent_fraction) + " of its novel level, or no line fits its descent");
-  }
+}
 
-  c.threshold = ThresholdFromScores(c.min_score, c.novel_begin, c.novel_end, c.first_turn_end, c.second_turn_end);
-  c.failed = c.threshold.failed;
-  if (std::isnan(c.threshold.confidence)) {
-    c.reason = "a region has no finite score";
-  } else if (c.failed) {
-    c.reason = "confidence " + Number(c.threshold.confidence) +
-               " < 1: the familiar scores vary as much as novel and familiar differ; repeat the calibration";
+// Eqs 4-8 over the regions, and why the calibration failed if it did.
+void Threshold(SpinCalibration* c) {
+  c->threshold = ThresholdFromScores(c->min_score, c->novel_begin, c->novel_end, c->first_turn_end, c->second_turn_end);
+  c->failed = c->threshold.failed;
+  if (std::isnan(c->threshold.confidence)) {
+    c->reason = "a region has no finite score";
+  } else if (c->failed) {
+    c->reason = "confidence " + Number(c->threshold.confidence) +
+                " < 1: the familiar scores vary as much as novel and familiar differ; repeat the calibration";
   }
+}
+
+}  // namespace
+
+SpinCalibration CalibrateFromSpins(const std::vector<SuperTemplate>& templates, const SpinCalibrationOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("spin calibration: " + why);
+  const int gap = options.min_gap + 1;  // a template is compared with those at least this many back
+  SpinCalibration c = Unscored(static_cast<int>(templates.size()));
+  const GappedMemory memory(templates, gap);
+  if (!ScoreAll(memory, &c) || !FirstTurnEnd(options, gap, &c)) return c;
+  SecondTurnEnd(memory, options, gap, &c);
+  AssignRegions(&c);
+  if (c.second_turn_end < 0) {
+    Fail("no end of the second turn: the filtered score over its own templates never fell below " +
+             Number(1.0 - options.descent_fraction) + " of its novel level, or no line fits its descent",
+         &c);
+    return c;
+  }
+  Threshold(&c);
   return c;
 }
 

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "common/fields.h"
 #include "slam/estimator.h"
 
 namespace wb {
@@ -34,6 +35,12 @@ struct SuperTemplateOptions {
   // within it (1 cm at 0.2 m/s, 0.9 deg at the spin's 0.3 rad/s), so a
   // template still stands for one place and heading.
   int window_frames = 5;
+
+  template <class V>
+  void Visit(V& v) {
+    v(WB_FIELD(window_frames, "frames per template"));
+  }
+  bool IsValid(std::string* why) const;
 };
 
 // Fixed slots: slot (frame k of the window, oldest first, whisker w, axis a)
@@ -53,6 +60,7 @@ struct SuperTemplate {
 // The template of the last `window_frames` frames fed, frame by frame.
 class SuperTemplateBuilder {
  public:
+  // Throws std::invalid_argument for options that are not valid.
   explicit SuperTemplateBuilder(const SuperTemplateOptions& options = {});
   // One frame's readings (EstimatorFrame::readings). Throws
   // std::invalid_argument for a whisker index outside 0..kTemplateWhiskers-1.
@@ -82,6 +90,13 @@ struct TemplateMemoryOptions {
   // Eq. 3: familiar when the best score is at most this. Set it from
   // SpinCalibration::s_thresh; the default 0 calls only identical templates familiar.
   double s_thresh = 0.0;
+
+  template <class V>
+  void Visit(V& v) {
+    v(WB_FIELD(min_gap, "templates stored last that a query is not compared with"));
+    v(WB_FIELD(s_thresh, "highest best score that is familiar (eq. 3)"));
+  }
+  bool IsValid(std::string* why) const;
 };
 
 struct TemplateMatch {
@@ -92,6 +107,7 @@ struct TemplateMatch {
 
 class TemplateMemory {
  public:
+  // Throws std::invalid_argument for options that are not valid.
   explicit TemplateMemory(const TemplateMemoryOptions& options = {});
   // Eqs 2-3 against the stored templates but the most recent min_gap; ties go
   // to the oldest.
@@ -116,9 +132,8 @@ struct SpinCalibrationOptions {
   // of the turn's novel level and stays there for min_gap + 1 templates (or
   // to the end): a real descent, which one noisy sample (moving r by 1 - k1 of
   // its jump), the end of a burst of novel templates (r returning to the novel
-  // level) or a passing resemblance within the novel turn (at a long edge of
-  // the 0.3 m box r dips to 0.3 of the median for a moment,
-  // docs/place_recognition.md) cannot fake. 0.7: the true ends fall to the
+  // level) or a passing resemblance within the novel turn
+  // (docs/place_recognition.md) cannot fake. 0.7: the true ends fall to the
   // noise floor, a tenth of the novel level and less.
   double descent_fraction = 0.7;
   // The turn's end is placed by a line fitted to the unfiltered scores of the
@@ -128,6 +143,16 @@ struct SpinCalibrationOptions {
   // rounding into the familiar noise floor below.
   double descent_fit_low = 0.2;
   double descent_fit_high = 0.8;
+
+  template <class V>
+  void Visit(V& v) {
+    v(WB_FIELD(min_gap, "templates stored last that a query is not compared with"));
+    v(WB_FIELD(k1, "eq. 9's filter constant"));
+    v(WB_FIELD(descent_fraction, "fall of the filtered score from the novel level that ends a turn"));
+    v(WB_FIELD(descent_fit_low, "lower end of the descent's fitted band, from familiar (0) to novel (1)"));
+    v(WB_FIELD(descent_fit_high, "upper end of the descent's fitted band"));
+  }
+  bool IsValid(std::string* why) const;
 };
 
 // What each template of the recording was taken for.
@@ -208,16 +233,15 @@ struct SpinCalibration {
 //     the familiar level f to the novel level, the noise floor taken out as
 //     sqrt(d^2 - f^2) (the score of a shift s under noise is about
 //     sqrt(s^2 + f^2)), get a least-squares line; the full turn is where it reaches 0, where a
-//     noise-free field would match exactly. On the test's synthetic spin
-//     this lands within 1.5 deg of the full turn for familiar levels up to
-//     half the novel level; the first score at the familiar level came 3 deg
-//     early, the plain line's zero (no floor taken out) up to 12 deg late.
+//     noise-free field would match exactly: nearer the full turn than the
+//     first familiar score or the plain line's zero (slam/README.md).
 // The familiar level is the median of D over the min_gap + 1 templates
 // starting min_gap + 1 after the first detection (past the descent), and
 // serves the second turn too (its score after its end is again a match one
 // turn back). The second turn's end is found the same way over its own
 // templates, from F1 on: an error in F1 carries over to F2. The novel region
 // ends min_gap + 1 templates before F1, where the approach of the end begins.
+// Throws std::invalid_argument for options that are not valid.
 SpinCalibration CalibrateFromSpins(const std::vector<SuperTemplate>& templates,
                                    const SpinCalibrationOptions& options = {});
 

@@ -5,7 +5,10 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <stdexcept>
 #include <vector>
+
+#include "tests/slam/why_invalid.h"
 
 namespace wb {
 namespace {
@@ -276,6 +279,73 @@ TEST(CalibrateFromSpins, SaysWhyWhenTheRecordingHoldsNoFullTurn) {
   EXPECT_EQ(c.first_turn_end, -1);
   // The detector never fired (not: it fired and nothing fitted).
   EXPECT_EQ(c.reason.rfind("no end of the first turn", 0), 0u) << c.reason;
+}
+
+TEST(SuperTemplateOptions, TheDefaultsAreValid) { EXPECT_EQ(WhyInvalid(SuperTemplateOptions{}), "valid"); }
+
+TEST(SuperTemplateOptions, RefusesATemplateOfNoFrames) {
+  SuperTemplateOptions o;
+  o.window_frames = 0;
+  EXPECT_EQ(WhyInvalid(o), "window_frames must be at least 1, got 0");
+  EXPECT_THROW(SuperTemplateBuilder builder(o), std::invalid_argument);
+}
+
+TEST(TemplateMemoryOptions, TheDefaultsAreValid) { EXPECT_EQ(WhyInvalid(TemplateMemoryOptions{}), "valid"); }
+
+TEST(TemplateMemoryOptions, RefusesANegativeGap) {
+  TemplateMemoryOptions o;
+  o.min_gap = -1;
+  EXPECT_EQ(WhyInvalid(o), "min_gap must be at least 0, got -1");
+  EXPECT_THROW(TemplateMemory memory(o), std::invalid_argument);
+}
+
+TEST(TemplateMemoryOptions, RefusesAThresholdThatIsNotFinite) {
+  TemplateMemoryOptions o;
+  o.s_thresh = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(WhyInvalid(o), "s_thresh must be a finite number");
+}
+
+TEST(SpinCalibrationOptions, TheDefaultsAreValid) { EXPECT_EQ(WhyInvalid(SpinCalibrationOptions{}), "valid"); }
+
+TEST(SpinCalibrationOptions, RefusesANegativeGap) {
+  SpinCalibrationOptions o;
+  o.min_gap = -1;
+  EXPECT_EQ(WhyInvalid(o), "min_gap must be at least 0, got -1");
+}
+
+TEST(SpinCalibrationOptions, RefusesAFilterConstantOfOne) {
+  SpinCalibrationOptions o;
+  o.k1 = 1.0;
+  EXPECT_EQ(WhyInvalid(o), "k1 must be at least 0 and below 1, got 1");
+}
+
+TEST(SpinCalibrationOptions, RefusesADescentFractionOfZero) {
+  SpinCalibrationOptions o;
+  o.descent_fraction = 0.0;
+  EXPECT_EQ(WhyInvalid(o), "descent_fraction must be above 0 and below 1, got 0");
+}
+
+TEST(SpinCalibrationOptions, RefusesABandBelowTheFamiliarLevel) {
+  SpinCalibrationOptions o;
+  o.descent_fit_low = -0.1;
+  EXPECT_EQ(WhyInvalid(o), "descent_fit_low must not be negative, got -0.1");
+}
+
+TEST(SpinCalibrationOptions, RefusesABandWhoseTopIsNotAboveItsBottom) {
+  SpinCalibrationOptions o;
+  o.descent_fit_high = 0.2;
+  EXPECT_EQ(WhyInvalid(o), "descent_fit_high must be above descent_fit_low (0.2) and at most 1, got 0.2");
+}
+
+TEST(CalibrateFromSpins, RefusesOptionsThatAreNotValid) {
+  SpinCalibrationOptions o;
+  o.k1 = -0.5;
+  try {
+    CalibrateFromSpins({}, o);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "spin calibration: k1 must be at least 0 and below 1, got -0.5");
+  }
 }
 
 }  // namespace

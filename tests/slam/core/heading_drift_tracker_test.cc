@@ -72,11 +72,25 @@ TEST(HeadingDriftTracker, SamplesTheDecidedNodesUntilNoLoopClosureCanReachThem) 
   EXPECT_NEAR(RateRadps(tracker), -2e-3, 5e-5);
 }
 
-TEST(HeadingDriftTracker, TheHeadingAdjustmentIsTheRateOverTheTimeAndTheScaleOnTheTurn) {
-  const NodeGraph g = Straight(200, [](double t_s) { return 1e-3 * t_s; });
+TEST(HeadingDriftTracker, AppliesTheHeadingPerRadianTurnedTheLoopClosuresMeasured) {
+  // Turning 0.3 rad a second one way and then the other, 20 s each, with a
+  // gyro scale error of 1.5 % and no bias.
+  NodeGraph g;
+  double odom_yaw_rad = 0.0;
+  for (int t = 0; t < 200; ++t) {
+    Node node;
+    node.id = t;
+    node.stamp_ns = static_cast<int64_t>(t) * 1000000000;
+    node.T_previous_node.yaw_rad = t == 0 ? 0.0 : ((t / 20) % 2 == 0 ? 0.3 : -0.3);
+    odom_yaw_rad += node.T_previous_node.yaw_rad;
+    node.T_odom_node.yaw_rad = NormalizeAngle(odom_yaw_rad);
+    g.nodes.push_back(node);
+    g.graph.AddNode({0.0, 0.0, NormalizeAngle(odom_yaw_rad + 0.015 * odom_yaw_rad)});
+  }
   HeadingDriftTracker tracker{HeadingDriftTrackerOptions{}};
   tracker.Update(g, 199);
-  EXPECT_NEAR(tracker.YawAdjustRad(2000000000, 0.0), 2.0 * RateRadps(tracker), 1e-15);
+  EXPECT_NEAR(tracker.YawAdjustRad(0, 1.0), 0.015, 5e-4);
+  EXPECT_NEAR(RateRadps(tracker), 0.0, 5e-5);
 }
 
 TEST(HeadingDriftTrackerOptions, TheDefaultsAreValid) { EXPECT_EQ(WhyInvalid(HeadingDriftTrackerOptions{}), "valid"); }

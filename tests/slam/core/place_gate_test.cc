@@ -55,10 +55,12 @@ TEST(PlaceGate, ScoresTheBestPairOfTouchingTemplatesInTheTargetWindow) {
   EXPECT_NEAR(PlaceScore(nodes, 3, 4, 0, narrow), 0.35, 1e-6);
 }
 
-TEST(PlaceGate, FindsNothingWithoutTouchingTemplates) {
-  const std::vector<Node> nodes = {NodeReading(0.5f, false, 0.0), NodeReading(0.5f, true, 10.0)};
-  EXPECT_TRUE(std::isinf(PlaceScore(nodes, 1, 1, 0, LoopCandidateOptions{})));
-  EXPECT_TRUE(PlaceGate(Threshold(1.0)).Rejects(nodes, 1, 1, 0, LoopCandidateOptions{}));
+TEST(PlaceGate, FindsNothingWithoutTouchingTemplatesOnBothSides) {
+  const std::vector<Node> target_untouched = {NodeReading(0.5f, false, 0.0), NodeReading(0.5f, true, 10.0)};
+  EXPECT_TRUE(std::isinf(PlaceScore(target_untouched, 1, 1, 0, LoopCandidateOptions{})));
+  EXPECT_TRUE(PlaceGate(Threshold(1.0)).Rejects(target_untouched, 1, 1, 0, LoopCandidateOptions{}));
+  const std::vector<Node> scan_untouched = {NodeReading(0.5f, true, 0.0), NodeReading(0.5f, false, 10.0)};
+  EXPECT_TRUE(std::isinf(PlaceScore(scan_untouched, 1, 1, 0, LoopCandidateOptions{})));
 }
 
 TEST(PlaceGate, RejectsACandidateScoringAboveTheThreshold) {

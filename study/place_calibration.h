@@ -7,7 +7,7 @@
 // track's opening standstill, before its closing one). The robot knows when
 // it starts and stops turning (it commands it);
 // when each turn ends it finds from the difference scores alone
-// (slam/place_recognition.h CalibrateFromSpins), never from odometry. The
+// (slam/place_recognition/place_recognition.h CalibrateFromSpins), never from odometry. The
 // ground truth is read only to report how far the robot had really turned at
 // the detected ends.
 //

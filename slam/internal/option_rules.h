@@ -36,7 +36,8 @@ inline bool RequireAtLeast(int value, int minimum, const char* name, std::string
 
 // 0 <= value <= 1.
 inline bool RequireFraction(double value, const char* name, std::string* why) {
-  return (value >= 0.0 && value <= 1.0) || Require(false, std::string(name) + " must be between 0 and 1, got " + Shown(value), why);
+  return (value >= 0.0 && value <= 1.0) ||
+         Require(false, std::string(name) + " must be between 0 and 1, got " + Shown(value), why);
 }
 
 // A part's rules within a composed struct, its field names with the prefix its

@@ -395,7 +395,8 @@ bool FirstTurnEnd(const SpinCalibrationOptions& options, int gap, SpinCalibratio
   }
   std::vector<double> familiar_window;
   for (int j = first.detected + gap; j < first.detected + 2 * gap; ++j) {
-    if (std::isfinite(c->min_score[static_cast<size_t>(j)])) familiar_window.push_back(c->min_score[static_cast<size_t>(j)]);
+    const double d = c->min_score[static_cast<size_t>(j)];
+    if (std::isfinite(d)) familiar_window.push_back(d);
   }
   if (familiar_window.empty()) return Fail("no finite score after the first turn's end", c);
   c->familiar_level = Median(familiar_window);
@@ -410,7 +411,9 @@ bool FirstTurnEnd(const SpinCalibrationOptions& options, int gap, SpinCalibratio
 // memory from F1 on); -1 when not found.
 void SecondTurnEnd(const GappedMemory& memory, const SpinCalibrationOptions& options, int gap, SpinCalibration* c) {
   const int n = static_cast<int>(c->min_score.size());
-  for (int j = c->first_turn_end; j < n; ++j) c->detection_score[static_cast<size_t>(j)] = memory.MinScore(j, c->first_turn_end);
+  for (int j = c->first_turn_end; j < n; ++j) {
+    c->detection_score[static_cast<size_t>(j)] = memory.MinScore(j, c->first_turn_end);
+  }
   const TurnEnd second = DetectTurnEnd(c->detection_score, c->first_turn_end, n, options, &c->filtered_score);
   if (second.detected >= 0) {
     c->second_turn_end = PlaceTurnEnd(c->detection_score, c->filtered_score, c->first_turn_end, n, second.detected,

@@ -260,7 +260,7 @@ TEST(CoreEstimator, APlaceThresholdEveryScoreMeetsLeavesTheGeometrysDecisions) {
 }
 
 TEST(CoreEstimator, ThePlaceTestIsOffByDefaultAndSetByName) {
-  EXPECT_EQ(MakeEstimator("core", 0.01, nlohmann::json::object())->Parameters().at("place_threshold").get<double>(), 0.0);
+  EXPECT_EQ(MakeEstimator("core", 0.01)->Parameters().at("place_threshold").get<double>(), 0.0);
   const auto core = MakeEstimator("core", 0.01, {{"place_threshold", 0.05}, {"place_window_frames", 3}});
   EXPECT_DOUBLE_EQ(core->Parameters().at("place_threshold").get<double>(), 0.05);
   EXPECT_EQ(core->Parameters().at("place_window_frames").get<int>(), 3);

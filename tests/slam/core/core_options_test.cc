@@ -119,7 +119,8 @@ TEST(MakeCoreEstimator, KeepsTheOverrideErrorTexts) {
             "estimator 'core', parameter 'scan_min_points': expected an integer, got 2.5");
   EXPECT_EQ(MakeError({{"merge_revisits", 1}}),
             "estimator 'core', parameter 'merge_revisits': expected true or false, got 1");
-  EXPECT_EQ(MakeError({{"merge_lag_m", "4"}}), "estimator 'core', parameter 'merge_lag_m': expected a number, got \"4\"");
+  EXPECT_EQ(MakeError({{"merge_lag_m", "4"}}),
+            "estimator 'core', parameter 'merge_lag_m': expected a number, got \"4\"");
 }
 
 }  // namespace

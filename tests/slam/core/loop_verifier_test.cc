@@ -43,7 +43,8 @@ TEST(LoopVerifier, RefusesAFitThatCorrectsTheGuessByMoreThanIsPlausible) {
 
 TEST(LoopVerifier, RefusesAScanOfWhichTooFewTipsFit) {
   Cloud scan = ScanOfTheBrick();
-  for (const Eigen::Vector3d& p : Moved(BrickCloud(3, false), {0.0, -0.8, 0.0})) scan.push_back(p);  // not in the target
+  // A second brick, not in the target.
+  for (const Eigen::Vector3d& p : Moved(BrickCloud(3, false), {0.0, -0.8, 0.0})) scan.push_back(p);
   EXPECT_FALSE(LoopVerifier(VerificationOptions{}).Verify(BrickCloud(1), scan, Se2{}));
 }
 
@@ -66,7 +67,8 @@ TEST(VerificationOptions, RefusesACoarseCorrespondenceThatIsNotPositive) {
 TEST(VerificationOptions, RefusesAFineCorrespondenceBeyondTheCoarseOne) {
   VerificationOptions o;
   o.icp_fine_correspondence_m = 0.5;
-  EXPECT_EQ(WhyInvalid(o), "icp_fine_correspondence_m must be positive and at most icp_coarse_correspondence_m (0.4), got 0.5");
+  EXPECT_EQ(WhyInvalid(o),
+            "icp_fine_correspondence_m must be positive and at most icp_coarse_correspondence_m (0.4), got 0.5");
 }
 
 TEST(VerificationOptions, RefusesNoIcpIterations) {

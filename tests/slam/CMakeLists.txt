@@ -1,10 +1,23 @@
 wb_add_test_program(slam_tests
   SOURCES
-    core_estimator_test.cc
     estimator_parameters_test.cc
-    heading_drift_test.cc
-    place_recognition_test.cc
-    pose_graph_test.cc
-    registration_test.cc
+    core/core_estimator_test.cc
+    core/core_options_test.cc
+    core/heading_drift_tracker_test.cc
+    core/keyframer_test.cc
+    core/loop_candidates_test.cc
+    core/loop_verifier_test.cc
+    core/node_graph_test.cc
+    core/place_gate_test.cc
+    core/pose_graph_options_test.cc
+    core/revisit_merger_test.cc
+    core/scale_tracker_test.cc
+    core/scan_builder_test.cc
+    internal/heading_drift_test.cc
+    internal/odometry_scale_test.cc
+    internal/pose_graph_test.cc
+    internal/registration_test.cc
+    place_recognition/place_recognition_test.cc
+    thesis/thesis_options_test.cc
   LIBS wb_slam
 )

@@ -1,0 +1,21 @@
+#pragma once
+
+// "core": our whisker SLAM. Contacts are gathered into keyframes with
+// odometry; the keyframes of one contact episode (a box or wall passing the
+// whiskers) form a local scan, which is registered (PCL ICP in SE(2)) against
+// the map of an earlier pass and verified before it becomes a loop edge of an
+// SE(2) pose graph (Ceres) whose odometry edges carry the odometry noise model.
+// The stages, each in its own file of slam/core/, are listed in slam/README.md.
+
+#include <memory>
+
+#include "slam/core/core_options.h"
+#include "slam/estimator.h"
+
+namespace wb {
+
+// Throws std::invalid_argument for a voxel size that is not positive and for
+// options that are not valid ("estimator 'core': " + CoreOptions::IsValid's why).
+std::unique_ptr<Estimator> MakeCoreEstimator(const CoreOptions& options, double voxel_size_m);
+
+}  // namespace wb

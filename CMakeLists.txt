@@ -15,7 +15,7 @@ option(WB_FUZZ "Build libFuzzer targets (clang; docs/reliability.md)" OFF)
 option(WB_SANITIZE "AddressSanitizer + UndefinedBehaviorSanitizer on everything (CMakePresets.json: asan)" OFF)
 
 # Determinism: same seed, same bytes. No FMA contraction, no fast-math, no -march=native
-# (shared/reference/physics.md section 6, rules 10-11).
+# (docs/architecture.md; [catto2024]).
 add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra)
 if(WB_SANITIZE OR WB_FUZZ)
   # Errors are fatal: a sanitizer report fails the test that triggered it.

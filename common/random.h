@@ -2,7 +2,7 @@
 
 // Seeded random streams for every noise source of the simulation.
 //
-// Determinism rule (shared/reference/physics.md section 6, rule 12): std::mt19937_64
+// Determinism rule (docs/architecture.md; [cpp11: 26.5.8.1 para. 3]): std::mt19937_64
 // is fully specified by the standard, std::normal_distribution is not. So the
 // engine is mt19937_64 and the samplers are our own. Each noise source gets its own
 // stream, derived from the master seed and a stable name, so that adding a sensor

@@ -18,7 +18,7 @@ add_library(wb_golden
 )
 target_include_directories(wb_golden PUBLIC ${PROJECT_SOURCE_DIR})
 # libOSMesa only, never also libGL: libOSMesa exports the whole GL API, and with
-# libGL linked the calls bind to glvnd and go nowhere (evaluation.md 11.1).
+# libGL linked the calls bind to glvnd and go nowhere (measured on Debian 12 with Mesa 22.3.6; golden/README.md).
 target_link_libraries(wb_golden PUBLIC Eigen3::Eigen PRIVATE wb_common PkgConfig::OSMESA PNG::PNG)
 wb_forbid_bullet(wb_golden)
 

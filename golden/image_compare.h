@@ -2,7 +2,7 @@
 
 // Comparison of decoded images (never PNG bytes: zlib and libpng versions change
 // the encoding, not the pixels) with a per-channel tolerance and a budget of
-// differing pixels (evaluation.md section 13).
+// differing pixels [open3d: GaussianSplatRender.cpp].
 
 #include <cstdint>
 #include <string>
@@ -13,7 +13,7 @@ namespace wb {
 
 struct ImageCompareOptions {
   // A pixel differs when any channel (R, G, B or A) differs by more than this.
-  // 3 absorbs the 1-3 LSB llvmpipe moves across CPU feature sets (evaluation.md 12).
+  // 3 absorbs the 1-3 LSB llvmpipe moves across CPU feature sets (measured on Mesa 22.3.6, golden/README.md).
   int channel_tolerance = 3;
   // The comparison passes with at most this many differing pixels.
   int64_t max_differing_pixels = 0;

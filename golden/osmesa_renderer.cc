@@ -1,5 +1,5 @@
 // The OSMesa backend of renderer.h: a compatibility-profile context on Mesa
-// llvmpipe rendering into a client buffer (evaluation.md section 11.1). Fixed
+// llvmpipe rendering into a client buffer [mesa: GL/osmesa.h]. Fixed
 // function pipeline and client-side vertex arrays keep it shader-free.
 
 #include <GL/osmesa.h>

@@ -3,7 +3,7 @@
 // Offscreen rasteriser of opaque, flat-coloured 2-D triangles into an RGBA8
 // framebuffer. Everything golden/ draws (points, paths, text) is tessellated into
 // triangles on the CPU first: GL lines, point sprites, multisampling and blending
-// rasterise differently between drivers (evaluation.md section 12), triangles do not.
+// rasterise differently between drivers (measured on Mesa 22.3.6, golden/README.md), triangles do not.
 //
 // The interface hides the backend: today OSMesa on Mesa llvmpipe
 // (osmesa_renderer.cc); OSMesa is gone from Mesa 25.1, and an EGL-surfaceless

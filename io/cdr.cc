@@ -7,7 +7,7 @@
 namespace wb {
 
 CdrWriter::CdrWriter() {
-  // Encapsulation CDR_LE (0x0001) and options 0 (formats.md 8).
+  // Encapsulation CDR_LE (0x0001) and options 0 [dds-xtypes: 7.6.2.1.2].
   buffer_ = {0x00, 0x01, 0x00, 0x00};
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 
 // CDR (XCDR1, little-endian) encoding of ROS 2 messages, as stored in MCAP
-// Message records and rosbag2 .db3 blobs (shared/reference/formats.md section 8).
+// Message records and rosbag2 .db3 blobs ([foxglove-cdr: CdrWriter.ts]; [dds-xtypes: 7.6.2.1.2]).
 //
 // A serialised message is the 4-byte encapsulation header 00 01 00 00
 // (CDR_LE, options 0) followed by the payload. Every primitive is aligned to
@@ -65,7 +65,7 @@ class CdrWriter {
   }
 
   // The encoded message: header + payload. Trailing padding is never added
-  // (formats.md 8: writers need not pad).
+  // (writers need not pad, [dds-xtypes: 7.6.2.1.2]).
   const std::vector<uint8_t>& bytes() const { return buffer_; }
   std::vector<uint8_t> TakeBytes() { return std::move(buffer_); }
 
@@ -93,8 +93,8 @@ class CdrWriter {
 
 // Reads what CdrWriter writes. Every read is bounds-checked; errors throw
 // std::runtime_error naming the payload offset, the field type and the
-// message size. Trailing bytes after the last field are ignored (formats.md 8:
-// some DDS stacks pad to a multiple of 4).
+// message size. Trailing bytes after the last field are ignored (some DDS stacks pad to a multiple
+// of 4, [dds-xtypes: 7.6.2.1.2]).
 class CdrReader {
  public:
   // 'data' must stay alive while the reader is used. Throws unless it starts

@@ -17,7 +17,7 @@ namespace {
 using dataset_format::kReservedMetadataKeys;
 using dataset_format::WhiskerFrameId;
 
-// QoS as rosbag2 stores it (formats.md 9): "" = default; /tf_static is
+// QoS as rosbag2 stores it [rosbag2: metadata_io.cpp, test resources]: "" = default; /tf_static is
 // latched (durability 1 = transient_local) so late subscribers get it.
 constexpr const char* kTransientLocalQos =
     "- history: 3\n  depth: 0\n  reliability: 1\n  durability: 1\n  deadline:\n    sec: 0\n"
@@ -25,7 +25,7 @@ constexpr const char* kTransientLocalQos =
     "  liveliness_lease_duration:\n    sec: 0\n    nsec: 0\n"
     "  avoid_ros_namespace_conventions: false";
 
-// RM3 covariances (shared/reference/physics.md 11.1, messages_preparer_for_filtering.py):
+// RM3 covariances [rm3-ros: messages_preparer_for_filtering.py]:
 // kinematic velocity estimate and BNO080 gyro / accelerometer.
 constexpr double kOdomVxVariance = 0.025;  // (m/s)^2
 constexpr double kOdomVyVariance = 0.005;  // (m/s)^2
@@ -108,7 +108,7 @@ ros::Odometry GroundTruthOdometry(const SimFrame& frame, const ros::Time& stamp)
 }
 
 // Odometry: pose covariance is not modelled (0) except the unobserved
-// z/roll/pitch; twist has the RM3 kinematic variances (physics.md 11.1).
+// z/roll/pitch; twist has the RM3 kinematic variances [rm3-ros: messages_preparer_for_filtering.py].
 ros::Odometry WheelOdometry(const SimFrame& frame, const ros::Time& stamp) {
   ros::Odometry odom;
   odom.header = {stamp, "odom"};

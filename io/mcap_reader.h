@@ -4,7 +4,7 @@
 // uncompressed MCAP files): checks magic, record framing, Header/DataEnd/
 // Footer placement, chunk and data/summary CRCs, message indexes, chunk
 // indexes, statistics and summary offsets against what the data section
-// really holds (shared/reference/formats.md sections 2-3).
+// really holds [mcap-spec: File Structure, Records, Summary Section].
 //
 // Every validation error is a std::runtime_error of the form
 //   "McapReader: '<file>' at byte offset <N>: <what was expected>".

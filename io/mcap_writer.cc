@@ -14,8 +14,8 @@ namespace {
 
 using internal::McapOp;
 
-// Little-endian MCAP field encoder (formats.md 2: String = u32 length + bytes,
-// Map = u32 byte length + entries).
+// Little-endian MCAP field encoder ([mcap-spec: Serialization]: String = u32 length + bytes, Map =
+// u32 byte length + entries).
 class FieldBuffer {
  public:
   FieldBuffer& U8(uint8_t v) {
@@ -65,7 +65,7 @@ std::string Record(McapOp op, const std::string& content) {
 }
 
 uint32_t Crc32(uint32_t crc, const std::string& bytes) {
-  // zlib's crc32 is the CRC-32 MCAP specifies (formats.md 2).
+  // zlib's crc32 is the CRC-32 MCAP specifies [mcap-spec: File Structure, Records].
   return static_cast<uint32_t>(
       crc32_z(crc, reinterpret_cast<const Bytef*>(bytes.data()), bytes.size()));
 }
@@ -185,7 +185,7 @@ void McapWriter::FlushChunk() {
   const std::string chunk_record = Record(McapOp::kChunk, chunk.str());
   Emit(chunk_record);
 
-  // One MessageIndex per channel in the chunk, right after it (formats.md 3).
+  // One MessageIndex per channel in the chunk, right after it [mcap-spec: Records, Summary Section].
   FieldBuffer message_index_offsets;
   const uint64_t message_index_start = offset_;
   for (const auto& [channel_id, entries] : chunk_message_index_) {
@@ -258,7 +258,7 @@ void McapWriter::Finish() {
   for (size_t id = 1; id <= channels_.size(); ++id) {
     if (!channels_[id - 1].written) Emit(ChannelRecord(static_cast<uint16_t>(id)));
   }
-  // crc_ has run from byte 0: the data section CRC (formats.md 2, op 0x0F).
+  // crc_ has run from byte 0: the data section CRC [mcap-spec: Data End (op=0x0F)].
   Emit(Record(McapOp::kDataEnd, FieldBuffer().U32(crc_).str()));
 
   // Summary, grouped by opcode; Channels precede Statistics as the spec

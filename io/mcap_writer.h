@@ -1,7 +1,7 @@
 #pragma once
 
-// Indexed, chunked, uncompressed MCAP writer (shared/reference/formats.md
-// section 3 "Minimal indexed writer"; the layout that Foxglove, rosbag2 and
+// Indexed, chunked, uncompressed MCAP writer (chunks with message and chunk indexes,
+// [mcap-spec: Records, Summary Section]; the layout that Foxglove, rosbag2 and
 // @mcap/core read indexed):
 //
 //   Magic, Header{profile, library},
@@ -23,13 +23,13 @@
 namespace wb {
 
 struct McapWriterOptions {
-  // Header profile; "ros2" means cdr messages and ros2msg schemas (formats.md 4).
+  // Header profile; "ros2" means cdr messages and ros2msg schemas [mcap-spec: registry.md, ros2 profile].
   std::string profile = "ros2";
   // Header library: the writing program and version, e.g. "whiskerbench 0.1.0".
   // Required, so that a file always says what produced it.
   std::string library;
-  // A chunk is closed once its records reach this many bytes (formats.md 3:
-  // about 1 MiB, also the C++ library's default). Must be > 0.
+  // A chunk is closed once its records reach this many bytes (about 1 MiB, also the default of
+  // [mcap-cpp: McapWriterOptions]). Must be > 0.
   uint64_t chunk_size_bytes = 1 << 20;
 
   bool IsValid(std::string* why) const;

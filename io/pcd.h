@@ -9,7 +9,7 @@
 
 namespace wb {
 
-// Binary PCD v0.7, FIELDS x y z (float32), unorganised (formats.md section 6).
+// Binary PCD v0.7, FIELDS x y z (float32), unorganised [pcd-format].
 std::string EncodePcd(const std::vector<Eigen::Vector3d>& points_m);
 // The inverse, for exactly that layout (what the bench writes). Throws
 // std::runtime_error naming `source` and the byte offset of what is wrong.

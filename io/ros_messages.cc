@@ -28,7 +28,7 @@ Time TimeFromNanoseconds(int64_t stamp_ns) {
 namespace {
 
 // .msg texts keyed by "pkg/Type" (the form used on "MSG:" lines). Field lines
-// are those of ros2/common_interfaces (formats.md 8); the long upstream
+// are those of [ros2-interfaces]; the long upstream
 // comments are left out, they do not affect decoding. Complex field types are
 // written package-qualified so no reader has to resolve relative names.
 // One table per group of packages; MsgTexts() joins them.

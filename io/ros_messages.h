@@ -2,7 +2,7 @@
 
 // The ROS 2 message types the bench records, as plain structs with CDR
 // (de)serialisation and their ros2msg schema text for MCAP Schema records
-// (shared/reference/formats.md sections 4 and 8).
+// ([mcap-spec: registry.md, ros2 profile]; [ros2-interfaces]; [foxglove-cdr: CdrWriter.ts]).
 //
 // Field names and order follow the .msg definitions of ros2/common_interfaces
 // exactly, since readers decode by the embedded schema text; the structs live
@@ -150,7 +150,7 @@ struct WhiskerTruth {
   std::vector<bool> in_contact;
 };
 
-// The fields of each message in .msg order (formats.md 8), listed once for
+// The fields of each message in .msg order ([foxglove-cdr: CdrWriter.ts]; [dds-xtypes: 7.6.2.1.2]), listed once for
 // both directions: Fields(CdrWriteArchive&, msg) writes them,
 // Fields(CdrReadArchive&, msg) reads them (cdr.h).
 template <class Archive>
@@ -290,7 +290,7 @@ Msg DeserializeMessage(const std::vector<uint8_t>& data) {
 // The MCAP "ros2msg" schema data for a type name such as
 // "nav_msgs/msg/Odometry": the type's .msg text, then for every dependency
 // (depth-first, each once) a line of 80 '=', "MSG: pkg/Type" and its .msg
-// text (formats.md 4). Throws for a type not listed in this header.
+// text [mcap-spec: registry.md, ros2 profile]. Throws for a type not listed in this header.
 std::string Ros2MsgSchema(std::string_view type_name);
 
 }  // namespace wb::ros

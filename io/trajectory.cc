@@ -38,7 +38,7 @@ void AppendShortest(std::string& line, double value) {
   line.append(text.data(), result.ptr);
 }
 
-// Stamp with 9 decimals in fixed notation (formats.md section 5).
+// Stamp with 9 decimals in fixed notation (1 ns, our choice).
 std::string StampText(double stamp_s) {
   std::array<char, 64> text;
   const auto result =

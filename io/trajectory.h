@@ -2,8 +2,7 @@
 
 // A timestamped pose list and its TUM text form, the trajectory exchange
 // format of the bench (ground truth, odometry and SLAM estimate written as
-// separate files on one time base: shared/reference/formats.md section 5,
-// evaluation.md section 6).
+// separate files on one time base: [tum-rgbd]; [evo: evo/tools/file_interface.py]).
 //
 // TUM line: `stamp_s tx ty tz qx qy qz qw` -- seconds, metres, scalar-last
 // unit quaternion of T_world_robot, exactly 8 fields separated by single
@@ -29,7 +28,7 @@ using Trajectory = std::vector<StampedPose>;
 // Writes 'trajectory' as TUM text. 'comment' (may be empty; may hold several
 // lines separated by '\n') is written first, each line prefixed with "# ".
 // Number format, fixed so that equal trajectories give equal bytes:
-//   - stamp: fixed notation with 9 decimals (1 ns, formats.md section 5);
+//   - stamp: fixed notation with 9 decimals (1 ns, our choice);
 //   - position and quaternion: shortest text that parses back to the same
 //     double, so positions and quaternions round-trip exactly;
 //   - quaternion normalised with w >= 0 (q and -q are the same rotation).

@@ -141,7 +141,7 @@ ArenaBodies BuildArena(World& world, const ArenaLayout& layout, uint64_t seed) {
     const int ny = static_cast<int>(std::lround((layout.max_y_m - layout.min_y_m) / layout.floor.cell_size_m)) + 1;
     auto heights = std::make_shared<std::vector<double>>(RoughFloorHeights(layout, seed, nx, ny));
     const auto [lo, hi] = std::minmax_element(heights->begin(), heights->end());
-    // Bullet centres the heightfield on its AABB (physics.md section 9): shift the
+    // Bullet centres the heightfield on its AABB [bullet3: btHeightfieldTerrainShape.h]: shift the
     // body by the middle of the height range so heights stay in world metres.
     auto* shape = world.AdoptShape(std::make_unique<btHeightfieldTerrainShape>(nx, ny, heights->data(), *lo, *hi, 2, false));
     const double dx = (layout.max_x_m - layout.min_x_m) / (nx - 1);

@@ -2,7 +2,7 @@
 
 // The test arena: floor, the six obstacle kinds of the thesis, and their layout.
 //
-// Thesis (shared/seeds/001, section 3.2.1): four box kinds on the ground for the
+// Thesis [thesis: sec. 3.2.1]: four box kinds on the ground for the
 // bottom whiskers, two wall kinds for the side whiskers; the real field measured
 // 11.80 m x 7.20 m (section 3.2.3). The layout below is ours (the thesis gives
 // no coordinates): every box lies on a straight of a track, centred on it and
@@ -46,8 +46,8 @@ struct Obstacle {
 
 // An obstacle slid along the floor during a run: piecewise linear through
 // `path` (held at the first point before it and at the last after it). It
-// stands for what the second seed paper's passers-by were to its robot
-// (seeds/002 section V-B): something in the scene that was not there before.
+// stands for what the passers-by of [jacobson2013: sec. V-B] were to its
+// robot: something in the scene that was not there before.
 // Only the whiskers feel it: the screws' support rays and the chassis pass
 // through it, so sliding it in under the spinning robot cannot lift or push it.
 struct MovingObstacle {
@@ -62,10 +62,10 @@ struct MovingObstacle {
 
 struct FloorOptions {
   // Flat by default. A heightfield of small seeded irregularities when > 0:
-  // value noise with this standard deviation (the mine-floor model of
-  // physics.md section 9, amplitude chosen per roughness class).
+  // value noise with this standard deviation (our mine-floor model, docs/tracks.md; amplitude
+  // chosen per roughness class).
   double roughness_stddev_m = 0.0;
-  double cell_size_m = 0.1;  // heightfield spacing (5-10 cm cells, physics.md 9)
+  double cell_size_m = 0.1;  // heightfield spacing (5-10 cm cells, our choice for 0.078 m screws; docs/tracks.md)
   double friction = 0.6;     // floor friction coefficient (concrete-like)
 
   // False, with the rule broken in *why (when why is not null), if a value is out of range.

@@ -21,7 +21,7 @@ bool WorldOptions::IsValid(std::string* why) const {
 
 // btDiscreteDynamicsWorld::solveConstraints runs after collision detection, so
 // overriding it is the robust place to edit contact points every step
-// (physics.md section 5.1: gContactAddedCallback misses cached points).
+// ([bullet3: btManifoldResult.h, btDiscreteDynamicsWorld.h]: gContactAddedCallback misses cached points).
 class World::HookedWorld : public btDiscreteDynamicsWorld {
  public:
   using btDiscreteDynamicsWorld::btDiscreteDynamicsWorld;
@@ -41,7 +41,7 @@ World::World(const WorldOptions& options) : options_(options) {
   dispatcher_ = std::make_unique<btCollisionDispatcher>(collision_configuration_.get());
   broadphase_ = std::make_unique<btDbvtBroadphase>();
   solver_ = std::make_unique<btSequentialImpulseConstraintSolver>();
-  solver_->reset();  // resets the solver's own random seed (physics.md section 6, rule 6)
+  solver_->reset();  // resets the solver's own random seed [bullet3: btSequentialImpulseConstraintSolver.cpp]
   dynamics_world_ = std::make_unique<HookedWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(),
                                                   collision_configuration_.get());
   dynamics_world_->dt_s = options_.dt_s;

@@ -3,7 +3,7 @@
 // A deterministic Bullet world: built fresh for every run, stepped with a fixed
 // time step and an integer tick counter.
 //
-// Rules (shared/reference/physics.md section 6): stepSimulation(dt, 0) once per
+// Rules (docs/architecture.md; [bullet3: issue #2442, PR #3099]): stepSimulation(dt, 0) once per
 // tick; m_deterministicOverlappingPairs on; no solver order randomisation; the
 // single-threaded btDiscreteDynamicsWorld; no deactivation. A new World is a new
 // set of Bullet objects: never reuse one across runs (manifolds and warm-start
@@ -29,11 +29,11 @@ enum CollisionGroup : int {
 
 struct WorldOptions {
   // 1 kHz keeps the whisker springs below Bullet's silent stiffness clamp
-  // (omega_n * dt <= 0.25, physics.md section 7.2) with the mast inertia chosen in
+  // (omega_n * dt <= 0.25, [bullet3: btGeneric6DofSpring2Constraint.cpp]) with the mast inertia chosen in
   // simulator/whisker_mast.h.
   double dt_s = 1e-3;
   // PGS iterations; 10 is Bullet's default, enough for one chassis and 64 masts
-  // (physics.md section 7.3 suggests 10-20).
+  // (pybullet uses 50, [bullet3: PhysicsServerCommandProcessor.cpp]).
   int solver_iterations = 10;
   double gravity_mps2 = 9.81;
   // A body faster than this is treated as exploded (the robot moves at 0.2 m/s).

@@ -84,7 +84,7 @@ Eigen::MatrixXd Umeyama(const PosePairs& pairs, Eigen::Index m, bool with_scale)
   covariance /= n;
   estimate_variance /= n;
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(covariance, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  // The fit is unique only if rank(Sigma_xy) >= m - 1 (evaluation.md section 8).
+  // The fit is unique only if rank(Sigma_xy) >= m - 1 [umeyama1991].
   Eigen::Index rank = 0;
   for (Eigen::Index k = 0; k < m; ++k) {
     if (svd.singularValues()(k) > kRelativeRankTolerance * svd.singularValues()(0)) ++rank;

@@ -3,14 +3,14 @@
 // Trajectory error metrics: the one module everything that scores a run uses.
 //
 //   1. AssociateByStamp      -- pair estimate poses with reference poses in time
-//                               (evo associate_trajectories, evaluation.md section 5).
+//                               ([evo: evo/core/sync.py, associate_trajectories]).
 //   2. ComputeThesisErrors   -- the thesis error protocol (section 3.3): planar
 //                               RMSE (eq. 1) and centralized RMSE; per loop with
 //                               ComputeThesisErrorsPerLoop; "difference in %"
 //                               with ImprovementOverOdometryPercent.
 //   3. ComputeApe/ComputeRpe -- evo's APE and RPE, translation part, metres
-//                               (evaluation.md sections 2-4), with evo's
-//                               statistics (section 3).
+//                               ([evo: evo/core/metrics.py, evo/core/trajectory.py]), with evo's
+//                               statistics.
 //
 // All error functions take a reference (ground truth) and an estimate of equal
 // length whose pose i belong together (the output of AssociateByStamp), and
@@ -52,7 +52,7 @@ class TrajectoryPairs : public PosePairs {
 };
 
 // ---------------------------------------------------------------------------
-// Association (evaluation.md section 5)
+// Association [evo: evo/core/sync.py]
 
 struct AssociationOptions {
   // Largest accepted |t_reference - (t_estimate + offset)|; evo --t_max_diff default.
@@ -86,7 +86,7 @@ AssociatedTrajectories AssociateByStamp(const Trajectory& reference, const Traje
                                         const AssociationOptions& options = {});
 
 // ---------------------------------------------------------------------------
-// Statistics (evaluation.md section 3, evo PE.get_statistic)
+// Statistics ([evo: evo/core/metrics.py, PE.get_statistic])
 
 struct ErrorStatistics {
   double rmse_m = 0.0;    // sqrt(mean(e^2))
@@ -167,7 +167,7 @@ std::vector<LoopErrors> ComputeThesisErrorsPerLoop(const Trajectory& reference,
 std::vector<LoopErrors> ComputeThesisErrorsPerLoop(const PosePairs& pairs, const std::vector<double>& loop_end_stamps_s);
 
 // ---------------------------------------------------------------------------
-// evo APE, translation part (evaluation.md sections 2 and 4)
+// evo APE, translation part [evo: evo/core/metrics.py, evo/core/trajectory.py]
 
 enum class Alignment {
   kNone,  // evo default: errors in the frames as given
@@ -199,8 +199,7 @@ struct ApeResult {
 };
 
 // evo APE(PoseRelation.translation_part) after the requested alignment, which
-// is fitted on all pairs (evo --n_to_align -1). Umeyama alignment (S.
-// Umeyama, IEEE TPAMI 13(4), 1991; evaluation.md section 8) uses
+// is fitted on all pairs (evo --n_to_align -1). Umeyama alignment [umeyama1991] uses
 // Eigen::umeyama, mapping the estimate onto the reference.
 // Throws std::invalid_argument if correct_scale is set without alignment, and
 // std::runtime_error if the positions are degenerate for the alignment (fewer
@@ -212,7 +211,7 @@ ApeResult ComputeApe(const Trajectory& reference, const Trajectory& estimate,
 ApeResult ComputeApe(const PosePairs& pairs, const ApeOptions& options = {});
 
 // ---------------------------------------------------------------------------
-// evo RPE, translation part (evaluation.md section 2)
+// evo RPE, translation part [evo: evo/core/metrics.py]
 
 struct RpeOptions {
   // Index distance of a pose pair: evo --delta 1 --delta_unit f (defaults).

@@ -17,7 +17,7 @@ struct ReplayOptions {
   std::string estimator = "odometry";  // odometry, thesis or core (MakeEstimator)
   nlohmann::json estimator_parameters = nlohmann::json::object();  // overrides of its options by name
   double map_voxel_size_m = 0.01;  // one map point per 1 cm voxel (docs/replay.md)
-  // Rest readings averaged for zeroing (RM3 BiasNoiseSamples: 10, whisker.md 1.1);
+  // Rest readings averaged for zeroing (RM3 BiasNoiseSamples: 10, [rm3-ros: pathfinder_parameters.yaml]);
   // every dataset starts with the robot standing still for 2 s.
   int zeroing_frames = 10;
   WhiskerInverseOptions inverse;

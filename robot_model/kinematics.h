@@ -1,7 +1,7 @@
 #pragma once
 
-// RM3 four-screw kinematics (rm3_forward_kinematics.py / rm3_inverse_kinematics.py,
-// shared/reference/physics.md section 3.4). Screw order FR, RR, RL, FL; screw
+// RM3 four-screw kinematics [rm3-ros: rm3_forward_kinematics.py, rm3_inverse_kinematics.py].
+// Screw order FR, RR, RL, FL; screw
 // speeds in rad/s as the motors report them (the signs include the mirrored
 // mounting of the left motors).
 

@@ -1,13 +1,13 @@
 #pragma once
 
 // What the robot measures about its own motion, and the odometry it computes
-// from it (shared/reference/physics.md section 11):
+// from it ([rm3-ros: rm3_dynamics.py, messages_preparer_for_filtering.py]; [kalibr: IMU Noise Model]):
 //  - screw speeds from the motor encoders: true speed + white noise, reported
 //    as integer RPM (RM3 MotorModuleCommand/feedback use integer motor_rpm);
-//  - an IMU (Kalibr / rotors_simulator model, section 11.2): white noise,
+//  - an IMU ([kalibr: IMU Noise Model]; [rotors: gazebo_imu_plugin.h]): white noise,
 //    turn-on bias and bias random walk on gyro and accelerometer;
 //  - odometry: measured screw speeds through the nominal forward kinematics
-//    (section 3.4) for the body velocity, heading from the gyro, as the RM3
+//    [rm3-ros: rm3_forward_kinematics.py] for the body velocity, heading from the gyro, as the RM3
 //    state estimator does with useImu; the gyro bias is estimated while the
 //    robot stands still at the start and subtracted.
 // Drift therefore comes from the physics (screw slip, the kinematic model's
@@ -30,7 +30,7 @@ struct OdometryNoiseOptions {
   // Encoder speed noise per sample, before rounding to integer RPM.
   double encoder_noise_rpm = 0.5;
   bool encoder_integer_rpm = true;
-  // Gyro (ADIS16448 values of rotors_simulator gazebo_imu_plugin.h, physics.md 11.2;
+  // Gyro (ADIS16448 values of [rotors: gazebo_imu_plugin.h];
   // the RM3 Gazebo model's 2e-4 rad/s is far too optimistic for a BNO080).
   double gyro_noise_density_radps_sqrt_hz = 3.39e-4;
   double gyro_random_walk_radps2_sqrt_hz = 3.88e-5;

@@ -12,8 +12,7 @@
 
 namespace wb {
 
-// Screw order everywhere: FR, RR, RL, FL (rm3_forward_kinematics.py order,
-// shared/reference/physics.md section 3.4).
+// Screw order everywhere: FR, RR, RL, FL (the order of [rm3-ros: rm3_forward_kinematics.py]).
 inline constexpr int kNumScrews = 4;
 inline constexpr std::array<const char*, kNumScrews> kScrewNames = {"FR", "RR", "RL", "FL"};
 

@@ -1,6 +1,6 @@
 #pragma once
 
-// The thesis tracks (shared/seeds/001, section 3.2.1) as timed reference
+// The thesis tracks [thesis: sec. 3.2.1] as timed reference
 // trajectories, plus the seeded random track (section 4.2) and the spin on the
 // spot (second seed paper). Geometry, in the world frame of physics/arena.h
 // (origin at the common start, x forward at the start); drawn in docs/tracks.md:

@@ -1,6 +1,6 @@
 #pragma once
 
-// The 16 whisker configurations of the thesis (shared/seeds/001, section 3.2.2),
+// The 16 whisker configurations of the thesis [thesis: sec. 3.2.2],
 // each a mask over the 64 whiskers (index = array * 8 + column,
 // whisker_model/whisker_layout.h), plus user masks. Bullet-free.
 //

@@ -1,9 +1,8 @@
 #pragma once
 
 // Where the RM3 calibrates its place recognition: two full turns on the spot
-// (the "spin" track) at eight places of the thesis arena, after the second
-// seed paper's experiment at eight places of an office and a car park
-// (shared/seeds/002, sections IV-V). docs/place_recognition.md lists them.
+// (the "spin" track) at eight places of the thesis arena, after the experiment of
+// [jacobson2013: secs. IV-V] at eight places of an office and a car park. docs/place_recognition.md lists them.
 //
 //   bricks    spin centred just inside an edge of a 0.2 m box of
 //             the layout: the bottom whiskers sweep over it, and the offset

@@ -3,7 +3,7 @@
 // The RM3 robot in the Bullet world: a 29 kg chassis on four Archimedean screws,
 // with 64 whisker masts on spring hinges.
 //
-// Screw traction (shared/reference/physics.md section 5.2, option B, the
+// Screw traction ([bullet3: btRaycastVehicle.cpp], option B, the
 // btRaycastVehicle pattern): each drum is supported by rays cast from its axis
 // to the ground at a few points along it; a spring-damper ground compliance
 // gives the normal load (the rigid four-screw stance is statically
@@ -11,10 +11,10 @@
 // arbitrary, so loads must come from a compliance). At every support point we apply
 // (1) traction across the thread, a regularised Coulomb law that drives the
 //     contact-point velocity along the drive direction d towards the ideal
-//     h r omega sin(alpha) of equation (1) of section 3.2, and
+//     h r omega sin(alpha) of the screw as a mecanum-like roller (docs/odometry.md), and
 // (2) friction of the thread sliding along its own direction t, which is what
 //     makes "screw mode" (forward) slip far more than "rolling mode" (sideways),
-//     as the RM3 identified dynamics do (section 4.1: 33 % vs 4 %).
+//     as the RM3 identified dynamics do ([rm3-ros: rm3_dynamics.py]: 33 % vs 4 %).
 // Slip is whatever velocity error balances these forces against the body's
 // inertia, the load transfer and the over-constrained four-screw layout: it
 // comes out of the physics, not out of added noise.
@@ -55,8 +55,8 @@ struct Rm3Options {
   double support_ray_reach_m = 0.05;  // how far below the drum the ground is still felt
   // Screw-floor traction across the thread: peak coefficient, and the slip
   // velocity at which it reaches 76 % (tanh 1) of its peak, i.e. how soft the
-  // floor shears under the thread (Bekker-Janosi: traction builds up with slip,
-  // physics.md 4.2). Friction of the thread sliding along itself (bulldozing).
+  // floor shears under the thread (Bekker-Janosi: traction builds up with slip, [wong-tgv];
+  // [bekker1956]). Friction of the thread sliding along itself (bulldozing).
   // These terrain values are calibrated: with them the odometry, which knows
   // nothing of slip, drifts as much as the thesis robot's did after 3 loops
   // (docs/odometry.md); forward slip on flat floor is then about 6 %, lateral
@@ -122,7 +122,7 @@ class Rm3Robot {
   std::vector<WhiskerMast*> seized_masts_;  // their anchors slide before every step
 };
 
-// Physical screw properties [FR, RR, RL, FL] (physics.md sections 2 and 3.4):
+// Physical screw properties [FR, RR, RL, FL] ([rm3-ros: rm3_forward_kinematics.py, rm3_inverse_kinematics.py]):
 // thread handedness h (FL, RR: +30 deg; FR, RL: -30 deg) and the motor mounting
 // sign m (spin about the body +x axis = m * motor speed). h * m and -m
 // reproduce the kinematics' sign rows kScrewSignX and kScrewSignY.

@@ -24,7 +24,7 @@ struct SimulationOptions {
   uint64_t seed = 7;  // master seed: every noise stream, unit spread, floor and random track
   TrackOptions track;
   // Sensor frames per second. 100 Hz by default; the real RM3 driver publishes
-  // whiskers at 20 Hz (whisker.md section 1.1). Must divide the physics rate.
+  // whiskers at 20 Hz [rm3-ros: Whiskers_MUX_node.cpp]. Must divide the physics rate.
   double sensor_rate_hz = 100.0;
   WorldOptions world;
   ArenaLayout arena = ThesisArenaLayout();

@@ -71,7 +71,7 @@ WhiskerMast::WhiskerMast(World& world, btRigidBody* robot_body, const btTransfor
 
   const double dt = world.options().dt_s;
   // Bullet clamps a Spring2 spring to I/(16 dt^2) and the damping to I/dt
-  // without telling (physics.md section 7.2): refuse parameters it would
+  // without telling [bullet3: btGeneric6DofSpring2Constraint.cpp]: refuse parameters it would
   // silently change. (The axisymmetric spring is applied explicitly; the same
   // bound, sqrt(k / I) dt <= 1/4, keeps its integration accurate.)
   const double k_max = pivot_inertia / (16.0 * dt * dt);

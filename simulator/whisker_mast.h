@@ -2,7 +2,7 @@
 
 // One whisker mast as a Bullet body on a spring hinge: two bending axes with
 // springs and hard stops, twist and translation locked
-// (shared/reference/whisker.md section 6, physics.md section 7).
+// ([rm3-gazebo: urdf/whisker_snippets.xacro]; [bullet3: btGeneric6DofSpring2Constraint.h]).
 //
 // Sleeping masts. 64 spring hinges cost most of a physics step, yet at any time
 // most masts hang free, at the spring's static equilibrium under gravity. Such
@@ -29,11 +29,11 @@ namespace wb {
 struct MastOptions {
   // Mast radius (RM3_gazebo whisker_snippets.xacro: cylinder r = 2 mm).
   double radius_m = 0.002;
-  // Mast mass. A 2 mm polyamide mast weighs about 2 g (whisker.md section 6); we
+  // Mast mass. A 2 mm polyamide mast weighs about 2 g (at a typical, unsourced 1140 kg/m^3); we
   // inflate it tenfold ("armature", as MuJoCo models do) so that the 5.7 N m/rad
   // spring stays below Bullet's silent stiffness clamp at 1 kHz:
   // K <= I/(16 dt^2) needs I >= 9.1e-5 kg m^2; 20 g gives I_pivot = 1.5e-4
-  // (physics.md section 7.2). Static deflection does not depend on it.
+  // [bullet3: btGeneric6DofSpring2Constraint.cpp]. Static deflection does not depend on it.
   double mass_kg = 0.020;
   // Bending spring of the hinge. RM3_gazebo sets 5.7 N m/rad, but its robot is
   // kinematic (planar_move): mast forces never act back on it. On our dynamic
@@ -57,14 +57,14 @@ struct MastOptions {
   // leads it to, so its readings differ from pass to pass (docs/whiskers.md).
   bool axisymmetric_hinge = true;
   // Damping as a ratio of critical. RM3_gazebo's 2.0 N m s/rad is far above the
-  // clamp I/dt = 0.15 (whisker.md section 6): we damp critically, so a released
+  // clamp I/dt = 0.15 [bullet3: btGeneric6DofSpring2Constraint.cpp]: we damp critically, so a released
   // mast settles within a few periods (9 Hz natural frequency at K = 0.5) without ringing.
   double damping_ratio = 1.0;
   // Hard stops of the silicone housing; RM3_gazebo's limits are +-pi/2, the
   // housing stops a real mast earlier.
   double max_deflection_rad = 1.3;
   // Contact friction of the mast (RM3_gazebo mu = 0): a frictionless tip slides
-  // over obstacles instead of jamming as a strut (physics.md section 7.3).
+  // over obstacles instead of jamming as a strut (seen in our own Bullet runs).
   double friction = 0.0;
   // Distance below which a manifold point counts as touching (WHISKiT uses 0.5 mm).
   double contact_distance_m = 5e-4;

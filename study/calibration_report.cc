@@ -10,7 +10,7 @@ namespace wb {
 
 namespace {
 
-// The paper's own figures (shared/seeds/002, section V-A), for reference:
+// The paper's own figures [jacobson2013: sec. V-A], for reference:
 // thresholds with which OpenRatSLAM mapped correctly, by hand.
 constexpr const char* kPaperRanges = "Office 0.04-0.07, Car Park 0.027-0.07";
 
@@ -88,7 +88,7 @@ std::string CalibrationReportMarkdown(const nlohmann::json& study, const Calibra
   std::ostringstream md;
   md << "# whiskerbench study: calibration\n\n"
      << "whiskerbench " << WHISKERBENCH_VERSION << "; place recognition calibrated by two turns on the spot "
-     << "(shared/seeds/002, eqs 1-9) with the readings of " << options.configuration << ", seed " << options.seed
+     << "[jacobson2013: eqs. 1-9] with the readings of " << options.configuration << ", seed " << options.seed
      << "; docs/place_recognition.md.\n\n";
   PlacesSection(md, study);
   GatingSection(md, study, options);

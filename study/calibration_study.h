@@ -1,6 +1,6 @@
 #pragma once
 
-// The second seed paper's experiment on the RM3 (shared/seeds/002, section V):
+// The experiment of [jacobson2013: sec. V] on the RM3:
 //  1. calibrate place recognition by two turns on the spot at the eight places
 //     of simulator/calibration_places.h, and see whether the confidence
 //     flags exactly the spoiled and the featureless places (its Fig. 11);

@@ -1,8 +1,8 @@
 #pragma once
 
 // Calibrating place recognition on a recording of two full turns on the spot
-// (`whiskerbench simulate --place P`): the second seed paper's behaviour
-// (shared/seeds/002, section III, eqs 1-9) on the raw fields of one whisker
+// (`whiskerbench simulate --place P`): the behaviour of [jacobson2013: sec. III, eqs. 1-9]
+// on the raw fields of one whisker
 // configuration, one template per frame while the robot turns (after the
 // track's opening standstill, before its closing one). The robot knows when
 // it starts and stops turning (it commands it);

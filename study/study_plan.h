@@ -1,6 +1,6 @@
 #pragma once
 
-// The thesis study protocol (shared/seeds/001, sections 3.2-3.4 and 4.1) over
+// The thesis study protocol [thesis: secs. 3.2-3.4, 4.1] over
 // recorded datasets: every (track, configuration, estimator, seed) cell is one
 // replay of the same recording, scored with the metrics module, ranked like
 // the thesis's Appendices, and reported beside the thesis's own figures.

@@ -241,7 +241,7 @@ void ReportHead(std::ostringstream& md, const StudyPlan& plan, const StudyResult
   for (uint64_t s : plan.seeds) md << " " << s;
   md << "\n\nDifference = (odometry RMSE - estimate RMSE) / odometry RMSE at the end of the final loop (thesis "
         "section 4.1.1); positive is better than odometry. Thesis figures are its published ones "
-        "(shared/seeds/001), for comparison only: its datasets are not ours.\n\n";
+        "[thesis], for comparison only: its datasets are not ours.\n\n";
   md << "| dataset | track | seed | sha256 |\n|---|---|---|---|\n";
   for (const DatasetKey& key : plan.datasets) {
     md << "| `" << DatasetFileName(key) << "` | " << key.track << " | " << key.seed << " | `"

@@ -82,16 +82,18 @@ Eigen::Vector3d FieldAtSensor_mT(const HallUnitGeometry& geometry,
   const Eigen::Vector3d u_whisker = mast_dir_whisker / norm;
   const double a_m = geometry.pivot_to_magnet_centre_m;
 
-  // Magnet pose (whisker.md section 4, step 2): centre behind the pivot, axis along u.
+  // Magnet pose (step 2 of the chain: 1 mast axis, 2 magnet pose, 3 field, 4 sensor
+  // model): centre behind the pivot, axis along u.
   const Eigen::Vector3d p_magnet_whisker_m = -a_m * u_whisker;
   const Eigen::Vector3d p_sensor_whisker_m =
       Eigen::Vector3d(0.0, 0.0,
                       -(a_m + 0.5 * geometry.magnet.height_m + geometry.magnet_to_sensor_gap_m)) +
       variation.sensor_offset_whisker_m;
 
-  // Field (step 3), r_m = R_m^T (r_s - c_m) and B_whisker = R_m B_magnet (whisker.md 2.2).
-  // The magnet is axisymmetric, so R_m may be any rotation taking z onto u; choosing its
-  // x axis towards the sensor puts the sensor at (rho, 0, axial) in the magnet frame.
+  // Field (step 3), r_m = R_m^T (r_s - c_m) and B_whisker = R_m B_magnet ([derby2010];
+  // [magpylib: field_BH_cylinder.py, special_cel.py]). The magnet is axisymmetric, so R_m
+  // may be any rotation taking z onto u; choosing its x axis towards the sensor puts the
+  // sensor at (rho, 0, axial) in the magnet frame.
   const Eigen::Vector3d r_whisker_m = p_sensor_whisker_m - p_magnet_whisker_m;
   const double axial_m = u_whisker.dot(r_whisker_m);
   const Eigen::Vector3d radial_whisker_m = r_whisker_m - axial_m * u_whisker;

@@ -2,7 +2,8 @@
 
 // Forward model of one whisker unit's sensor chain: mast direction -> magnet pose ->
 // field at the TLV493D-A1B6 -> raw 12-bit readings as the RM3 driver sees them
-// (shared/reference/whisker.md sections 2-4).
+// ([derby2010]; [magpylib: field_BH_cylinder.py, field_BH_dipole.py];
+// [tlv493d-lib: README.md, Tlv493d.h, Tlv493d_conf.h]; docs/whiskers.md).
 //
 // Whisker frame: origin at the mast's hinge pivot, z along the mast at rest, from the
 // pivot towards the tip. The magnet sits at the mast's lower end behind the pivot:
@@ -20,8 +21,8 @@
 
 namespace wb {
 
-// Nominal design of a unit. Defaults: the 2 x 2 mm magnet, 2.0 mm gap, a = 3 mm row of
-// whisker.md section 2.5 (51.1 mT at rest, (Bx, Bz) = (-15.4, 42.3) mT at 10 degrees),
+// Nominal design of a unit. Defaults: the 2 x 2 mm magnet, 2.0 mm gap, a = 3 mm design (exact
+// cylinder field [derby2010] at J = 1.35 T: 51.1 mT at rest, (Bx, Bz) = (-15.4, 42.3) mT at 10 degrees),
 // which stays inside the +-130 mT linear range over the whole deflection range.
 struct HallUnitGeometry {
   CylinderMagnet magnet;
@@ -33,7 +34,7 @@ struct HallUnitGeometry {
 // default-constructed value is the nominal unit.
 struct HallUnitVariation {
   // Field scale 1 + eps: polarisation spread of the magnet, which for a linear field is
-  // indistinguishable from a sensor gain error (the gain step of whisker.md section 4).
+  // indistinguishable from a sensor gain error (the gain step of the forward chain, docs/whiskers.md).
   double polarization_scale = 1.0;
   // Sensing element displaced from its nominal position, in the whisker frame.
   Eigen::Vector3d sensor_offset_whisker_m = Eigen::Vector3d::Zero();
@@ -44,29 +45,29 @@ struct HallUnitVariation {
 };
 
 struct HallSensorOptions {
-  // Noise per axis: "~0.1 mT" (Infineon TLV493D-A1B6 repository issues #11, #13;
-  // whisker.md section 3).
+  // Noise per axis: "~0.1 mT" [tlv493d-lib: issues #11, #13].
   double noise_sigma_mT = 0.1;
-  // Linear range per axis, readings are clipped to it (Infineon README; whisker.md 3).
+  // Linear range per axis, readings are clipped to it ([tlv493d-lib: README.md]).
   double linear_range_mT = 130.0;
-  // 12-bit two's complement, 0.098 mT/LSB (Tlv493d_conf.h TLV493D_B_MULT; whisker.md 3).
+  // 12-bit two's complement, 0.098 mT/LSB ([tlv493d-lib: Tlv493d_conf.h, TLV493D_B_MULT]).
   double lsb_mT = 0.098;
   // RM3 reads in FASTMODE with TLV493D_ACCELERATE_READOUT: only the upper 8 bits of each
   // axis refresh, the low nibbles keep the values of the initialising full read, so the
-  // effective step is 16 LSB = 1.568 mT (rm3_ros_packages Tlv493d.cpp; whisker.md 3).
+  // effective step is 16 LSB = 1.568 mT ([rm3-ros: tlv493d_lib/Tlv493d.cpp]).
   bool fast_8bit_readout = false;
   // Evaluate the point-dipole instead of the exact cylinder (cross-check model).
   bool use_dipole = false;
 
   // Spread of the units, from the error sources listed in magpylib's tutorial
-  // examples_tutorial_modeling_magnets.md (whisker.md section 2.3): "polarisation +- a
+  // [magpylib: examples_tutorial_modeling_magnets.md]: "polarisation +- a
   // few %", "element offset 10-100 um", "axis +- a few degrees"; the sigmas sit inside
   // those ranges.
   double polarization_scale_sigma = 0.02;
   double sensor_offset_sigma_m = 50e-6;                 // per axis
   double sensor_tilt_sigma_rad = 0.017453292519943295;  // 1 degree, per axis
   // Sensor field offset per axis. [unverified] The sources give no offset figure; 0.2 mT
-  // (2 LSB) is an assumption. RM3 zeroes it out with its rest bias (whisker.md 5, step 1).
+  // (2 LSB) is an assumption. RM3 zeroes it out with its rest bias
+  // [rm3-ros: whisker_helpers.py, pathfinder_parameters.yaml].
   double field_offset_sigma_mT = 0.2;
 
   // False, with the rule broken in *why (when why is not null), if a value is out of range.
@@ -81,7 +82,7 @@ HallUnitVariation DrawHallUnitVariation(uint64_t seed, int whisker_index,
                                         const HallSensorOptions& options);
 
 // Noiseless field (mT) in the frame of the unit's sensor for the mast direction
-// 'mast_dir_whisker' (normalised here; (0, 0, 1) at rest). Chain of whisker.md section 4:
+// 'mast_dir_whisker' (normalised here; (0, 0, 1) at rest). Forward chain (docs/whiskers.md):
 // magnet pose c = -a u -> cylinder (or dipole) field at the displaced sensor -> mounting
 // rotation -> scale (1 + eps) -> field offset. Throws std::invalid_argument for a zero
 // or non-finite direction and if the sensor ends up inside the magnet.

@@ -1,7 +1,7 @@
 #pragma once
 
 // Static magnetic field of the whisker magnet: exact axially magnetised cylinder and
-// the point-dipole approximation (shared/reference/whisker.md sections 2.1-2.2).
+// the point-dipole approximation ([magpylib: field_BH_dipole.py, field_BH_cylinder.py, special_cel.py]; [derby2010]).
 //
 // Magnet frame: origin at the magnet's centre, z along its magnetisation. All
 // lengths in metres, polarisation and field in tesla; the field depends only on
@@ -24,9 +24,8 @@ namespace wb {
 // Throws std::invalid_argument for kc == 0 (the integral diverges unless s == 0).
 double Cel(double kc, double p, double c, double s);
 
-// Uniformly, axially magnetised cylinder. Defaults: the 2 x 2 mm N45 whisker magnet
-// of whisker.md section 2.5, polarisation inside the N45 remanence band of 1.32-1.37 T
-// (section 2.3).
+// Uniformly, axially magnetised cylinder. Defaults: the 2 x 2 mm N45 whisker magnet, polarisation
+// inside the N45 remanence band of 1.32-1.37 T [n45-vendor].
 struct CylinderMagnet {
   double diameter_m = 2e-3;
   double height_m = 2e-3;
@@ -34,8 +33,8 @@ struct CylinderMagnet {
 };
 
 // Exact B field (T) of 'magnet' at 'r_magnet_m', the observer in the magnet frame,
-// after Derby & Olbert, Am. J. Phys. 78 (2010) 229 (whisker.md section 2.2, magpylib
-// field_BH_cylinder.py). With R = D/2, b = H/2 and the observer at cylindrical (rho, phi, z):
+// after [derby2010], as in [magpylib: field_BH_cylinder.py].
+// With R = D/2, b = H/2 and the observer at cylindrical (rho, phi, z):
 //
 //   zeta+- = z +- b,  D+- = sqrt(zeta+-^2 + (R + rho)^2),  gamma = (R - rho) / (R + rho)
 //   kc+-   = sqrt((zeta+-^2 + (R - rho)^2) / (zeta+-^2 + (R + rho)^2))
@@ -50,10 +49,10 @@ struct CylinderMagnet {
 // Throws std::invalid_argument for such points and for a non-positive size.
 Eigen::Vector3d CylinderFieldT(const CylinderMagnet& magnet, const Eigen::Vector3d& r_magnet_m);
 
-// Point-dipole approximation with moment m = J V / mu0 along +z (whisker.md section 2.1):
+// Point-dipole approximation with moment m = J V / mu0 along +z [magpylib: field_BH_dipole.py]:
 //   B = J V / (4 pi) [3 (z_hat . r_hat) r_hat - z_hat] / |r|^3,   V = pi D^2 H / 4.
-// 30-40 % off at 1-1.5 magnet diameters, within ~2 % for D = H at 1.5 D (section 2.5).
-// Throws std::invalid_argument at the centre.
+// 30-40 % off at 1-1.5 magnet diameters, within ~2 % for D = H at 1.5 D (against the
+// exact cylinder field, our evaluation). Throws std::invalid_argument at the centre.
 Eigen::Vector3d DipoleFieldT(const CylinderMagnet& magnet, const Eigen::Vector3d& r_magnet_m);
 
 }  // namespace wb

@@ -1,7 +1,7 @@
 #pragma once
 
-// Faults of the TLV493D units and of their I2C chain (whisker.md section 7),
-// injected into raw readings, and the monitor that finds them from the
+// Faults of the TLV493D units and of their I2C chain ([tlv493d-lib: issues #24, #25];
+// [rm3-ros: Whiskers_MUX_node.cpp]), injected into raw readings, and the monitor that finds them from the
 // readings alone, as a replay must: it never sees which faults were injected.
 //
 //   kind       what the unit returns                           found by
@@ -12,7 +12,7 @@
 //   saturated  the field of a magnet come loose against the      an axis at the clip of the linear range (+-130 mT)
 //              sensor, clipped at the linear range
 //   drift      the field scaled by (1 - rate * t): the magnet    the inverse model's residual, once it exceeds the
-//              losing polarisation (0.12 %/degC, whisker.md 7)   noise (small drifts pass unseen and bias the tip)
+//              losing polarisation (0.12 %/degC, [n45-vendor])   noise (small drifts pass unseen and bias the tip)
 //   array      a multiplexer failing: its 8 units read 0         as zero, unit by unit
 //
 // Frames dropped whole (no Hall message) are a frame-level fault: see
@@ -101,7 +101,7 @@ class SensorFaultInjector {
 };
 
 struct SensorHealthOptions {
-  int zero_reads_to_fault = 5;  // RM3 driver: MAX_READS_ZEROS (whisker.md section 1.1)
+  int zero_reads_to_fault = 5;  // RM3 driver: MAX_READS_ZEROS [rm3-ros: Whiskers_MUX_node.cpp]
   int frozen_frames_to_fault = 20;
   bool detect_frozen = true;  // off in 8-bit fast mode (see the table above)
   // Inverse-model residual beyond which a reading is implausible. Measured on

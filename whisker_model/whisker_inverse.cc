@@ -19,10 +19,10 @@ constexpr double kDegToRad = kPi / 180.0;
 // constant; changing it changes every simulated calibration).
 constexpr uint64_t kSweepNoiseSalt = 0xca11b4a7e5eedULL;
 
-// RM3 fast readout refreshes only the upper 8 of 12 bits (whisker.md section 3).
+// RM3 fast readout refreshes only the upper 8 of 12 bits [tlv493d-lib: Tlv493d.h].
 constexpr double kFastReadoutStepLsb = 16.0;
 
-// Mast direction of the tilt vector t = theta (cos phi, sin phi) (whisker.md 5, step 3).
+// Mast direction of the tilt vector t = theta (cos phi, sin phi) (docs/whiskers.md).
 Eigen::Vector3d MastDirFromTilt(const Eigen::Vector2d& tilt_rad) {
   const double theta_rad = tilt_rad.norm();
   // sin(theta) / theta -> 1 at rest, where the tilt direction is irrelevant.
@@ -259,11 +259,11 @@ Eigen::Vector2d WhiskerInverse::ClosedFormTilt(const Eigen::Vector3d& field_mT) 
       variation_.R_whisker_sensor * (field_mT - variation_.field_offset_sensor_mT);
   const Eigen::Vector3d rest_whisker_mT =
       variation_.R_whisker_sensor * (ModelField_mT(Eigen::Vector3d::UnitZ()) - variation_.field_offset_sensor_mT);
-  // The lateral field opposes the tip (whisker.md 2.5), measured from the rest field.
+  // The lateral field opposes the tip (the magnet swings the other way), measured from the rest field.
   const Eigen::Vector2d delta_xy = field_whisker_mT.head<2>() - rest_whisker_mT.head<2>();
   const double phi_rad = std::atan2(-delta_xy.y(), -delta_xy.x());
   // beta grows monotonically with theta for the default unit (2.0 theta at small angles,
-  // whisker.md 2.5); invert the LUT piecewise linearly, clamped to its range.
+  // [derby2010] at J = 1.35 T); invert the LUT piecewise linearly, clamped to its range.
   const double beta_rad = std::atan2(field_whisker_mT.head<2>().norm(), field_whisker_mT.z());
   const auto upper = std::upper_bound(beta_lut_rad_.begin(), beta_lut_rad_.end(), beta_rad);
   double theta_rad;
@@ -295,7 +295,7 @@ WhiskerInverse::Deflection WhiskerInverse::Invert(const std::array<int16_t, 3>& 
   Eigen::Vector2d tilt_rad = clamp_tilt(warm_start_rad ? TiltFromMastDir(MastDirFromDeflection(*warm_start_rad))
                                                        : ClosedFormTilt(measured_mT));
   Eigen::Vector3d r = residual(tilt_rad);
-  // Gauss-Newton (whisker.md 5, step 3): 3 equations, 2 unknowns.
+  // Gauss-Newton (step 3, docs/whiskers.md): 3 equations, 2 unknowns.
   const double h = inverse_options_.jacobian_step_rad;
   for (int iteration = 0; iteration < inverse_options_.max_iterations; ++iteration) {
     Eigen::Matrix<double, 3, 2> J;  // d(model)/dt = -d(r)/dt

@@ -2,7 +2,7 @@
 
 // Inverse of the whisker unit's sensor chain: raw TLV493D readings -> mast deflection ->
 // tip position, with the per-unit calibration a rig would fit
-// (shared/reference/whisker.md section 5). The same code serves simulated and real data,
+// (docs/whiskers.md; [kent2019]). The same code serves simulated and real data,
 // so it sees only what a robot has: readings, the unit's nominal design and the fitted
 // calibration. Bullet-free, for use from replay/.
 //
@@ -27,7 +27,7 @@ Eigen::Vector3d MastDirFromDeflection(const Eigen::Vector2d& deflection_rad);
 // (a, b) of the mast direction 'mast_dir_whisker' (normalised here).
 Eigen::Vector2d DeflectionFromMastDir(const Eigen::Vector3d& mast_dir_whisker);
 
-// The parameters p of one unit that a rig fits (whisker.md section 5, step 4), in the
+// The parameters p of one unit that a rig fits (after [magpylib: examples_tutorial_modeling_magnets.md]), in the
 // terms of HallUnitVariation. Not fitted: the magnet's lever a (the simulator draws no
 // spread of it), the gap (identical to sensor_offset_whisker_m.z(), hall_sensor_test
 // FieldAtSensor.SensorOffsetMovesTheSensingPoint) and a mast rest tilt (the forward model's
@@ -51,7 +51,7 @@ struct CalibrationSample {
   std::array<int16_t, 3> reading_lsb{};
 };
 
-// The rig (whisker.md section 5, step 4): 'num_rest_samples' reads at rest first (the
+// The rig (after [kent2019]): 'num_rest_samples' reads at rest first (the
 // first read is the driver's begin(), which latches the low nibbles in fast mode), then a
 // grid of inclinations theta_k = k max / n (k = 1..n) times 'num_azimuths' equally
 // spaced azimuths. Kent et al. use 30 x 12; 12 x 12 up to 60 deg covers the 43-53 deg the
@@ -79,7 +79,7 @@ std::vector<CalibrationSample> SimulateCalibrationSweep(uint64_t seed, int whisk
 
 // Levenberg-Marquardt fit of the calibration to the samples, on the forward model
 // FieldAtSensor_mT with central-difference Jacobians, starting from the nominal unit
-// (whisker.md section 5, step 4). Samples with an axis at the linear range (clipped) are
+// ([magpylib: examples_tutorial_modeling_magnets.md]). Samples with an axis at the linear range (clipped) are
 // left out. Throws std::invalid_argument with fewer than 4 usable samples (10 unknowns,
 // 3 equations each).
 WhiskerCalibration FitWhiskerCalibration(const std::vector<CalibrationSample>& samples,
@@ -87,8 +87,8 @@ WhiskerCalibration FitWhiskerCalibration(const std::vector<CalibrationSample>& s
                                          const HallSensorOptions& options);
 
 struct WhiskerInverseOptions {
-  // Gauss-Newton on the tilt vector: whisker.md section 5 step 3 asks for 2-4 iterations
-  // from a warm start; from the closed-form seed at 55 deg a few more.
+  // Gauss-Newton on the tilt vector: 2-4 iterations are expected from a warm
+  // start; from the closed-form seed at 55 deg a few more.
   int max_iterations = 10;
   double step_tolerance_rad = 1e-8;
   // Central-difference step of the Jacobian (4 model evaluations).
@@ -104,14 +104,15 @@ struct WhiskerInverseOptions {
   bool IsValid(std::string* why) const;
 };
 
-// Inverse model of one unit (whisker.md section 5, steps 1-3).
+// Inverse model of one unit in three steps (docs/whiskers.md): 1 zeroing, 2 closed-form seed,
+// 3 Gauss-Newton on the tilt vector.
 class WhiskerInverse {
  public:
   struct Deflection {
     Eigen::Vector2d deflection_rad = Eigen::Vector2d::Zero();     // (a, b)
     Eigen::Vector3d mast_dir_whisker = Eigen::Vector3d::UnitZ();  // unit
-    // |B_meas - B_model| at the solution, the health check of step 3 (external fields,
-    // crosstalk, faulty sensor; whisker.md section 7). Healthy, calibrated, up to 55 deg:
+    // |B_meas - B_model| at the solution, the health check of step 3 (external fields, crosstalk,
+    // faulty sensor; docs/reliability.md). Healthy, calibrated, up to 55 deg:
     // median 0.07 / p99 0.28 mT at 12 bit, 0.43 / 1.4 mT in fast mode. It cannot exceed
     // the distance to the nearest model field: an all-zero reading scores 3.2 mT (the
     // field is 3.4 mT at the stops), clear at 12 bit but not in fast mode, where all-zero
@@ -126,7 +127,7 @@ class WhiskerInverse {
   WhiskerInverse(const WhiskerCalibration& calibration, const HallUnitGeometry& geometry,
                  const HallSensorOptions& options, const WhiskerInverseOptions& inverse_options = {});
 
-  // Zeroing (whisker.md section 5, step 1), model-based: the field offset becomes
+  // Zeroing (step 1, as RM3's rest bias [rm3-ros: whisker_helpers.py]), model-based: the field offset becomes
   // mean(rest readings) - model field at 'rest_deflection_rad', which also absorbs slow
   // offset drift and, in fast mode, the latched low nibbles. The mast's rest deflection
   // must be supplied when it is not zero: the bottom masts hang along gravity, but the
@@ -164,7 +165,7 @@ class WhiskerInverse {
   std::vector<double> beta_lut_rad_;
 };
 
-// Tip in the robot frame: T_robot_whisker * (L u) (whisker.md section 5, step 6).
+// Tip in the robot frame: T_robot_whisker * (L u) [rm3-gazebo: scripts/whisker_state_visualizer.py].
 Eigen::Vector3d TipRobot(const WhiskerMount& mount, const Eigen::Vector3d& mast_dir_whisker);
 
 }  // namespace wb

@@ -1,7 +1,7 @@
 #pragma once
 
-// Where the 64 whiskers of the RM3 sit on the robot (shared/reference/whisker.md
-// section 1.2, RM3_gazebo config/simulation_parameters.yaml and URDF).
+// Where the 64 whiskers of the RM3 sit on the robot
+// [rm3-gazebo: config/simulation_parameters.yaml, URDF].
 //
 // Indexing: whisker = array * 8 + column. Arrays 0..5 are the bottom arrays,
 // ordered from left (y = +0.20 m) to right (y = -0.20 m); array 6 is the left

@@ -3,7 +3,7 @@
 // One validating pass over an MCAP data section for McapReader: the Header
 // first, Schema/Channel before their messages, chunks with their CRC, their
 // records and the MessageIndex records after them, Metadata, and DataEnd with
-// the CRC of everything before it (shared/reference/formats.md sections 2-3).
+// the CRC of everything before it [mcap-spec: File Structure, Records, Summary Section].
 
 #include <cstdint>
 #include <functional>

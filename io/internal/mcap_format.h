@@ -1,7 +1,7 @@
 #pragma once
 
 // MCAP constants shared by McapWriter and McapReader
-// (shared/reference/formats.md section 2; foxglove/mcap website/docs/spec).
+// [mcap-spec: Records].
 
 #include <array>
 #include <cstdint>

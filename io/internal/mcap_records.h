@@ -3,7 +3,7 @@
 // Reading MCAP records for McapReader: the error form every check uses,
 // bounds-checked field decoding, random-access file reads and the record
 // kinds both the data and the summary section hold (Schema, Channel)
-// (shared/reference/formats.md section 2).
+// [mcap-spec: File Structure, Records].
 
 #include <cstdint>
 #include <fstream>

@@ -3,7 +3,7 @@
 // The summary section of an MCAP file for McapReader, checked against what
 // the data section really holds: its CRC, Schema and Channel copies,
 // Statistics, ChunkIndex and MetadataIndex records, grouping by opcode, and
-// the SummaryOffset records (shared/reference/formats.md sections 2-3).
+// the SummaryOffset records [mcap-spec: File Structure, Records, Summary Section].
 
 #include <cstdint>
 #include <optional>

@@ -1,7 +1,7 @@
 #pragma once
 
-// Stage 3 of "core": loop candidates (slam.md 4: distance_loop_closure,
-// range_of_searching_loop_closure). For a scan, the nearest node of each
+// Stage 3 of "core": loop candidates (distance_loop_closure, range_of_searching_loop_closure of
+// [lidarslam-ros2: graph_based_slam_component.cpp]). For a scan, the nearest node of each
 // earlier pass driven the same way within the search radius of its anchor,
 // and as the target each candidate's pass around it.
 

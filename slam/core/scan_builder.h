@@ -19,7 +19,7 @@ namespace wb {
 struct ScanOptions {
   double scan_end_gap_m = 0.3;     // contact-free travel that ends an episode
   double scan_max_length_m = 1.5;  // longer episodes (walls) are cut
-  int scan_min_points = 40;        // fewer tips constrain little (slam.md 5.1: GICP wants >= 20 per neighbourhood)
+  int scan_min_points = 40;        // fewer tips constrain little (GICP takes 20 neighbours, [ndt-omp: gicp_omp.h])
 
   template <class V>
   void Visit(V& v) {

@@ -1,6 +1,6 @@
 #pragma once
 
-// A planar pose graph solved with Ceres (slam.md section 7.1): one (x, y, yaw)
+// A planar pose graph solved with Ceres [ceres: examples/slam/pose_graph_2d]: one (x, y, yaw)
 // block per node, residual r = S [R(yaw_a)^T (p_b - p_a) - p_ab; yaw_b - yaw_a - yaw_ab]
 // with S^T S = information, node 0 held constant (the world frame is the
 // odometry frame at the start), an optional Huber loss per edge.

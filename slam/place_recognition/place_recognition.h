@@ -2,7 +2,7 @@
 
 // Place recognition from the raw whisker fields and its self-calibration, after
 // Jacobson, Chen and Milford, "Autonomous movement-driven place recognition
-// calibration" (shared/seeds/002, section III C-F, eqs 1-9):
+// calibration" [jacobson2013: secs. III-C to III-F, eqs. 1-9]:
 //  - a super template is the normalised readings of a short window of frames
 //    concatenated (Fig. 3), with a validity mask so a whisker excluded as
 //    faulty in some frames simply takes no part in the comparison;

@@ -159,7 +159,8 @@ class ThesisEstimator : public Estimator {
   }
 
   // graph_based_slam searchLoop for the latest submap, with the window bounded
-  // at both ends and never holding the latest submap (slam.md 5.1, index overflow).
+  // at both ends and never holding the latest submap
+  // ([lidarslam-ros2: graph_based_slam_component.cpp], index overflow).
   void SearchLoop() {
     const int latest = static_cast<int>(submaps_.size()) - 1;
     const Submap& l = submaps_.back();
@@ -201,8 +202,9 @@ class ThesisEstimator : public Estimator {
   // doPoseAdjustment over every submap, rebuilt from the front-end poses:
   // adjacent edges from the previous num_adjacent_pose_constraints submaps and
   // all loop edges, g2o's identity information (its rotation error vec(q)
-  // weighs (yaw/2)^2, so 1/4 on yaw here, slam.md 7.3), submap 0 fixed and,
-  // unlike the original, connected (slam.md 5.1, gauge).
+  // weighs (yaw/2)^2, so 1/4 on yaw here, [g2o: edge_se3.cpp];
+  // [ceres: examples/slam/pose_graph_3d]), submap 0 fixed and, unlike the original,
+  // connected ([lidarslam-ros2: graph_based_slam_component.cpp], gauge).
   std::vector<Se2> FinalPoses() const {
     internal::PoseGraph2d graph;
     for (const Submap& s : submaps_) graph.AddNode(ProjectToSe2(s.T_world_submap));

@@ -1,7 +1,7 @@
 #pragma once
 
-// "thesis": the lidarslam_ros2 pipeline as the thesis adapted it (slam.md
-// sections 2-5), the baseline "core" must beat. Front end: scan-to-map GICP of
+// "thesis": the lidarslam_ros2 pipeline as the thesis adapted it
+// [lidarslam-ros2], the baseline "core" must beat. Front end: scan-to-map GICP of
 // every frame's whisker tips, its pose replacing odometry (odometry only as the
 // guess), a submap every trans_for_mapupdate of translation. Back end: at each
 // submap, the nearest earlier submap beyond a travelled-distance gap and within
@@ -17,12 +17,12 @@
 namespace wb {
 
 // Every parameter of "thesis"; the comment says where each default comes from
-// (slam.md section 4 tables; "thesis" = shared/seeds/001, section on the SLAM package).
+// ([lidarslam-ros2: component code and param/*.yaml]; "thesis" = [thesis: sec. 3.4]).
 struct ThesisOptions {
   // scan_matcher
   double trans_for_mapupdate_m = 1.5;  // lidarslam.yaml and code default
-  // lidarslam.yaml has 0.5, which merges a <= 64-tip scan into a handful of
-  // points (slam.md 5.1); the thesis "modified [the package] to work with
+  // lidarslam.yaml has 0.5, which merges a <= 64-tip scan into a handful of points;
+  // the thesis "modified [the package] to work with
   // smaller amount of data", so no input filter.
   double vg_size_for_input_m = 0.0;
   double vg_size_for_map_m = 0.1;        // code default and lidarslam.yaml
@@ -38,7 +38,7 @@ struct ThesisOptions {
   double voxel_leaf_size_m = 0.1;                  // lidarslam.yaml
   double threshold_loop_closure_score_m2 = 0.7;    // lidarslam.yaml
   double distance_loop_closure_m = 0.5;            // thesis: minimum 0.5 m travelled
-  double range_of_searching_loop_closure_m = 5.0;  // thesis maximum 5 m, as the Euclidean bound (slam.md 4)
+  double range_of_searching_loop_closure_m = 5.0;  // thesis maximum 5 m, as the Euclidean bound [lidarslam-ros2]
   int search_submap_num = 2;                       // lidarslam.yaml
   int num_adjacent_pose_constraints = 5;           // code and yamls
   double loop_gicp_corr_dist_m = 30.0;             // hard-coded in the back end

@@ -1,5 +1,5 @@
 // One golden case: replay a recorded dataset, then hold the result against the
-// goldens in golden/data/<case>/ (the SLAM issue's guards, evaluation.md 13):
+// goldens in golden/data/<case>/ (the SLAM issue's guards; images compared as in [open3d: GaussianSplatRender.cpp]):
 //   (a) the estimate equals the golden trajectory within 1e-6 m per stored pose,
 //   (b) the final-loop RMSE is not above the golden RMSE by more than 2 %,
 //   (c) the snapshot matches the golden image by decoded pixels (per-channel

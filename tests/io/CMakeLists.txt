@@ -4,7 +4,7 @@ wb_add_test_program(io_tests
   LIBS wb_io)
 
 # Independent check: a synthetic dataset written by DatasetWriter must open in
-# the npm MCAP/CDR readers (shared/reference/formats.md section 10).
+# the npm MCAP/CDR readers [npm-readers].
 add_executable(make_fixture_dataset make_fixture_dataset.cc)
 target_link_libraries(make_fixture_dataset PRIVATE wb_io)
 

@@ -1,5 +1,5 @@
-// Byte-exact CDR checks against the sizes and layouts verified with
-// @foxglove/rosmsg2-serialization (shared/reference/formats.md section 8).
+// Byte-exact CDR checks against the sizes and layouts verified with @foxglove/rosmsg2-serialization
+// ([npm-readers]; the verification is ours).
 
 #include "io/cdr.h"
 

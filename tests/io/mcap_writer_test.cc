@@ -1,5 +1,5 @@
 // McapWriter output read back with McapReader, and McapReader's validation
-// of damaged files (shared/reference/formats.md sections 2-3).
+// of damaged files [mcap-spec: File Structure, Records, Summary Section].
 
 #include "io/mcap_writer.h"
 

@@ -1,4 +1,4 @@
-// The map a replay writes must load in PCL's own reader (formats.md section 6).
+// The map a replay writes must load in PCL's own reader [pcd-format].
 // The only test that includes PCL's io headers, in a program of its own.
 
 #include <gtest/gtest.h>

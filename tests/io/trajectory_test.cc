@@ -1,5 +1,5 @@
-// TUM trajectory text: exact round trip, the written format (formats.md
-// section 5) and ReadTum's rejections with file and line in the message.
+// TUM trajectory text: exact round trip, the written format ([tum-rgbd];
+// [evo: evo/tools/file_interface.py]) and ReadTum's rejections with file and line in the message.
 
 #include "io/trajectory.h"
 

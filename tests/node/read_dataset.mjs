@@ -1,5 +1,5 @@
 // Independent check of a whiskerbench dataset with the npm MCAP/CDR readers
-// (shared/reference/formats.md section 10), i.e. code that shares nothing
+// [npm-readers], i.e. code that shares nothing
 // with replay/: opens the file with @mcap/core's indexed reader and its
 // stream reader (CRCs validated), decodes every message with
 // @foxglove/rosmsg2-serialization from the embedded ros2msg schemas and

@@ -18,7 +18,7 @@ TEST(ScrewKinematics, ForwardInvertsInverse) {
 TEST(ScrewKinematics, ForwardMotionCounterRotatesTheSidesAtTheScrewModeSpeed) {
   const ScrewKinematics k;
   const auto w = InverseKinematics(k, {0.2, 0, 0});
-  // |v| = r omega tan(alpha) in screw mode (physics.md 3.2).
+  // |v| = r omega tan(alpha) in screw mode [rm3-ros: rm3_forward_kinematics.py].
   EXPECT_NEAR(std::abs(w[0]) * k.radius_m * std::tan(k.helix_angle_rad), 0.2, 1e-12);
   EXPECT_DOUBLE_EQ(w[0], w[1]);   // FR = RR
   EXPECT_DOUBLE_EQ(w[2], w[3]);   // RL = FL

@@ -47,7 +47,7 @@ TEST(Rm3Physics, ReversedScrewsDriveItBackward) {
 }
 
 TEST(Rm3Physics, CoRotatingScrewsRollItSidewaysAsTheKinematicsPredict) {
-  // Rolling mode: the drums roll like wheels, v_y = r omega (physics.md 3.2).
+  // Rolling mode: the drums roll like wheels, v_y = r omega [rm3-ros: rm3_forward_kinematics.py].
   const double w = 2.0;
   const Twist2 v = DriveWithMotorSpeeds({-w, w, w, -w});
   const double expected = 0.078 * w;
@@ -65,7 +65,7 @@ TEST(Rm3Physics, EqualScrewSpeedsTurnItOnTheSpot) {
 
 TEST(Rm3Physics, ScrewModeSlipsMoreThanRollingMode) {
   // The thread sliding along itself resists screw mode only (RM3 identified
-  // dynamics: 33 % forward against 4 % lateral slip, physics.md 4.1).
+  // dynamics: 33 % forward against 4 % lateral slip, [rm3-ros: rm3_dynamics.py]).
   const Twist2 forward = DriveWithMotorSpeeds({-4, -4, 4, 4});
   const Twist2 sideways = DriveWithMotorSpeeds({-4, 4, 4, -4});
   const ScrewKinematics k;

@@ -19,7 +19,7 @@ namespace {
 struct BandCase {
   const char* track;
   // Thesis phase-1 odometry RMSE after 3 loops, averaged over the configurations
-  // (shared/seeds/001, Appendices 2-9; the levels the simulation issue names).
+  // ([thesis: App. 2-9]; the levels the simulation issue names).
   double thesis_odom_rmse_m;
 };
 

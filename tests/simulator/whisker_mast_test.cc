@@ -175,7 +175,7 @@ TEST(WhiskerMast, AStuckMastHoldsAgainstSmallTorquesAndStaysWhereAPushLeavesIt) 
 
 TEST(WhiskerMast, SpringBeyondBulletsStableLimitIsRefused) {
   MastOptions options;
-  options.stiffness_Nm_per_rad = 100.0;  // Bullet would silently clamp it (physics.md 7.2)
+  options.stiffness_Nm_per_rad = 100.0;  // Bullet would silently clamp it [bullet3: Spring2 setStiffness]
   EXPECT_THROW(MastRig(0.0, options), std::invalid_argument);
 }
 

@@ -22,7 +22,7 @@ Eigen::Vector3d TiltedTowardsX(double deg) {
 
 const Eigen::Vector3d kRest = Eigen::Vector3d::UnitZ();
 
-// The saturating row of whisker.md 2.5: 3 x 2 mm magnet, 1.5 mm gap, a = 3 mm, 143 mT.
+// The saturating case (cylinder field [derby2010], J = 1.35 T): 3 x 2 mm magnet, 1.5 mm gap, a = 3 mm, 143 mT.
 HallUnitGeometry SaturatingGeometry() {
   HallUnitGeometry geometry;
   geometry.magnet.diameter_m = 3e-3;
@@ -46,7 +46,7 @@ Stats ComputeStats(const std::vector<double>& values) {
 }
 
 TEST(FieldAtSensor, RestFieldOfTheDefaultUnitMatchesTheWorkedNumbers) {
-  // whisker.md 2.5, row 2 x 2 mm, 2.0 mm, 3 mm: 51.1 mT cylinder / 50.0 mT dipole.
+  // Cylinder field [derby2010] at J = 1.35 T, 2 x 2 mm, 2.0 mm, 3 mm: 51.1 mT cylinder / 50.0 mT dipole.
   const HallUnitGeometry geometry;
   const HallUnitVariation nominal;
   const Eigen::Vector3d cylinder_mT = FieldAtSensor_mT(geometry, nominal, kRest, false);
@@ -58,7 +58,7 @@ TEST(FieldAtSensor, RestFieldOfTheDefaultUnitMatchesTheWorkedNumbers) {
 }
 
 TEST(FieldAtSensor, TiltingTheTipTowardsPlusXGivesNegativeBx) {
-  // whisker.md 2.5: 10 deg -> (-15.4, 42.3) mT, 20 deg -> (-20.2, 23.9) mT; the lateral
+  // Cylinder field [derby2010] at J = 1.35 T: 10 deg -> (-15.4, 42.3) mT, 20 deg -> (-20.2, 23.9) mT; the lateral
   // field opposes the tip direction because the magnet swings the other way.
   const HallUnitGeometry geometry;
   const HallUnitVariation nominal;

@@ -156,7 +156,7 @@ Eigen::Vector3d BiotSavartOfMantleCurrentT(const CylinderMagnet& magnet,
 TEST(CylinderField, MatchesBiotSavartOfTheEquivalentSurfaceCurrentNearTheMagnet) {
   const CylinderMagnet magnet;  // R = b = 1 mm
   for (const Eigen::Vector3d& r_m :
-       {Eigen::Vector3d(0.0, 0.0, -3e-3),           // the sensor at rest (whisker.md 2.5)
+       {Eigen::Vector3d(0.0, 0.0, -3e-3),           // the sensor at rest (the 2 x 2 mm unit)
         Eigen::Vector3d(0.5e-3, 0.2e-3, 1.5e-3),    // 0.5 mm above the top face
         Eigen::Vector3d(1.5e-3, 0.0, 0.3e-3),       // 0.5 mm beside the mantle
         Eigen::Vector3d(-1.2e-3, 0.9e-3, -1.4e-3),  // diagonally off the lower rim
@@ -171,7 +171,8 @@ TEST(CylinderField, MatchesBiotSavartOfTheEquivalentSurfaceCurrentNearTheMagnet)
 }
 
 TEST(CylinderField, DependsOnLengthRatiosOnly) {
-  // whisker.md 2.5: the 4 x 2 mm magnet at 3 mm gap equals the 2 x 1 mm one at 1.5 mm.
+  // Scale invariance of the cylinder field [derby2010]: the 4 x 2 mm magnet at 3 mm gap
+  // equals the 2 x 1 mm one at 1.5 mm.
   const CylinderMagnet small{2e-3, 1e-3, 1.35};
   const CylinderMagnet large{4e-3, 2e-3, 1.35};
   const Eigen::Vector3d r_small_m(0.4e-3, -0.3e-3, -2e-3);

@@ -265,7 +265,7 @@ TEST(WhiskerInverse, AllZeroReadingHasAResidualFarAboveNormal) {
   const RoundTrip trip = RoundTripAllUnits(HallSensorOptions{}, true);
   const double worst_healthy_mT = *std::max_element(trip.residual_mT.begin(), trip.residual_mT.end());
   const WhiskerInverse inverse(FittedCalibrations()[0], kGeometry, HallSensorOptions{});
-  // A known TLV493D fault (whisker.md section 7; RM3 re-initialises after 5 of them).
+  // A known TLV493D fault (RM3 re-initialises after 5 of them: [rm3-ros: Whiskers_MUX_node.cpp]).
   const double zero_mT = inverse.Invert({0, 0, 0}).residual_norm_mT;
   std::cout << "residual: worst healthy " << worst_healthy_mT << " mT, all-zero reading " << zero_mT << " mT\n";
   // Measured 0.48 and 3.2 mT. The weakest field inside the stops (3.4 mT at 1.3 rad)

@@ -13,5 +13,6 @@ void AddReplayCommand(CLI::App& app);
 void AddStudyCommand(CLI::App& app);
 void AddRenderCommand(CLI::App& app);
 void AddCalibrateCommand(CLI::App& app);
+void AddEstimatorsCommand(CLI::App& app);
 
 }  // namespace wb

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   wb::AddStudyCommand(app);
   wb::AddRenderCommand(app);
   wb::AddCalibrateCommand(app);
+  wb::AddEstimatorsCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

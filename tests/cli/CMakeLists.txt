@@ -67,7 +67,15 @@ add_test(NAME cli.replay_rejects_a_mast_fault_it_cannot_inject
 set_tests_properties(cli.calibrate_rejects_a_file_that_is_not_a_dataset cli.calibration_study_rejects_an_unknown_place
                      cli.simulate_rejects_a_unit_fault_as_a_mast_fault PROPERTIES LABELS unit)
 set_tests_properties(cli.replay_rejects_a_mast_fault_it_cannot_inject PROPERTIES FIXTURES_REQUIRED simulated_dataset LABELS unit)
-foreach(subcommand simulate tracks replay study render calibrate)
+foreach(subcommand simulate tracks replay study render calibrate estimators)
   add_test(NAME cli.${subcommand}_has_help COMMAND $<TARGET_FILE:whiskerbench> ${subcommand} --help)
   set_tests_properties(cli.${subcommand}_has_help PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "Usage")
 endforeach()
+add_test(NAME cli.estimators_lists_the_core_parameters_with_defaults_from_its_options
+         COMMAND $<TARGET_FILE:whiskerbench> estimators core)
+set_tests_properties(cli.estimators_lists_the_core_parameters_with_defaults_from_its_options PROPERTIES LABELS unit
+                     PASS_REGULAR_EXPRESSION "heading_drift_min_span_s +number +60")
+add_test(NAME cli.estimators_rejects_an_unknown_estimator
+         COMMAND ${expect_failure} "unknown estimator 'foo': expected odometry, thesis or core"
+                 $<TARGET_FILE:whiskerbench> estimators foo)
+set_tests_properties(cli.estimators_rejects_an_unknown_estimator PROPERTIES LABELS unit)

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "apps/commands.h"
+#include "common/progress.h"
 #include "apps/json_argument.h"
 #include "replay/replay_run.h"
 #include "robot_model/whisker_configurations.h"
@@ -36,12 +37,11 @@ void RunReplayCommand(ReplayArgs& args) {
     args.options.faults.faults.insert(args.options.faults.faults.end(), random.faults.begin(), random.faults.end());
   }
   args.options.detect_faults = !args.no_fault_detection;
+  ProgressLine progress("replaying " + args.options.configuration);
   const ReplayResult result = RunReplay(args.dataset, args.options, args.output_dir, [&](double fraction) {
-    if (args.quiet) return;
-    std::fprintf(stderr, "\rreplaying %s: %5.1f %%", args.options.configuration.c_str(), 100.0 * fraction);
-    std::fflush(stderr);
+    if (!args.quiet) progress.Update(fraction);
   });
-  if (!args.quiet) std::fprintf(stderr, "\n");
+  if (!args.quiet) progress.Finish();
   std::printf("run          %s (configuration %s, estimator %s)\n", args.output_dir.c_str(),
               args.options.configuration.c_str(), args.options.estimator.c_str());
   std::printf("%-6s %12s %12s %10s %14s %14s\n", "loop", "odom_rmse_m", "est_rmse_m", "diff_pct", "odom_central_m",

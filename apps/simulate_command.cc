@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "apps/commands.h"
+#include "common/progress.h"
 #include "simulator/simulation_dataset.h"
 #include "simulator/calibration_places.h"
 #include "common/file_util.h"
@@ -60,17 +61,16 @@ void RunSimulate(SimulateArgs& args) {
   std::signal(SIGINT, OnInterrupt);
   std::signal(SIGTERM, OnInterrupt);
   const auto start = std::chrono::steady_clock::now();
+  ProgressLine progress("simulating " + options.track.name);
   const SimulationStats stats = Simulate(
       options, [&](const SimFrame& frame) { writer.Write(frame); },
       [&](double fraction) {
         if (g_interrupted) throw std::runtime_error("interrupted; no dataset written to '" + args.output + "'");
-        if (args.quiet) return;
-        std::fprintf(stderr, "\rsimulating %s: %5.1f %%", options.track.name.c_str(), 100.0 * fraction);
-        std::fflush(stderr);
+        if (!args.quiet) progress.Update(fraction);
       });
   writer.Close();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!args.quiet) std::fprintf(stderr, "\n");
+  if (!args.quiet) progress.Finish();
 
   std::printf("dataset      %s\n", args.output.c_str());
   std::printf("sha256       %s\n", Sha256OfFile(args.output).c_str());

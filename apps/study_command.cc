@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "apps/commands.h"
+#include "common/progress.h"
 #include "apps/json_argument.h"
 #include "robot_model/whisker_configurations.h"
 #include "study/calibration_study.h"
@@ -56,12 +57,12 @@ void RunCalibrationStudyCommand(StudyArgs& args) {
   const std::vector<DatasetKey> keys = CalibrationStudyDatasets(options);
   const auto start = std::chrono::steady_clock::now();
   const std::map<DatasetKey, std::string> datasets = RecordDatasets(keys, options.output_dir, options.jobs, args);
+  ProgressLine progress("calibrations and replays");
   const nlohmann::json study = RunCalibrationStudy(options, datasets, [&](int done, int total) {
     if (args.quiet) return;
-    std::fprintf(stderr, "\rcalibrations and replays %d of %d", done, total);
-    std::fflush(stderr);
+    progress.Update(static_cast<double>(done) / total, std::to_string(done) + " of " + std::to_string(total));
   });
-  if (!args.quiet) std::fprintf(stderr, "\n");
+  if (!args.quiet) progress.Finish();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("%-6s %-8s %12s %10s %8s\n", "place", "kind", "threshold", "confidence", "flagged");
   for (const nlohmann::json& p : study["places"]) {
@@ -96,13 +97,14 @@ void RunStudyCommand(StudyArgs& args) {
       RecordDatasets(plan.datasets, options.output_dir, options.jobs, args);
 
   int reused = 0;
+  ProgressLine progress("replays");
   const StudyResult study = RunStudy(options, plan, datasets, [&](int done, int total, int cached) {
     reused = cached;
     if (args.quiet) return;
-    std::fprintf(stderr, "\rreplays %d of %d (%d reused from an earlier run)", done, total, cached);
-    std::fflush(stderr);
+    progress.Update(static_cast<double>(done) / total, std::to_string(done) + " of " + std::to_string(total) + ", " +
+                                                           std::to_string(cached) + " reused from an earlier run");
   });
-  if (!args.quiet) std::fprintf(stderr, "\n");
+  if (!args.quiet) progress.Finish();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   std::printf("%-8s %-14s %-10s %12s %12s %9s %8s %19s\n", "track", "faults", "estimator", "odom_rmse_m",

@@ -1,30 +1,57 @@
 #pragma once
 
-// What the rules of options structs (their IsValid, written with Require of
-// common/fields.h) and the entry points that check them share.
+// The rules an IsValid(std::string* why) writes most, and what the entry points
+// that check them share. Each rule names the field and what it expects, and
+// shows the value ("keyframe_distance_m must be positive, got -1"); a NaN fails
+// every one. The text is made only when a rule fails, because some options are
+// checked on every control step or alignment.
 
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "common/fields.h"
+
 namespace wb {
 
 // A number as a rule's message shows it ("got -0.5"): six significant digits,
-// nan and inf as such.
-inline std::string NumberText(double value) {
+// nan and inf as such; an int as an int.
+template <typename T>
+std::string NumberText(T value) {
   std::ostringstream text;
   text << value;
   return text.str();
 }
 
-// The rule of a composed struct that its part `name` is valid: false, with the
-// part's rule named by the part in *why ("mast: radius_m must be positive, got 0").
+inline bool RequirePositive(double value, const char* name, std::string* why) {
+  return value > 0.0 || Require(false, std::string(name) + " must be positive, got " + NumberText(value), why);
+}
+
+inline bool RequireNotNegative(double value, const char* name, std::string* why) {
+  return value >= 0.0 || Require(false, std::string(name) + " must not be negative, got " + NumberText(value), why);
+}
+
+inline bool RequireAtLeast(int value, int minimum, const char* name, std::string* why) {
+  return value >= minimum || Require(false, std::string(name) + " must be at least " + NumberText(minimum) +
+                                                ", got " + NumberText(value),
+                                            why);
+}
+
+// 0 <= value <= 1.
+inline bool RequireFraction(double value, const char* name, std::string* why) {
+  return (value >= 0.0 && value <= 1.0) ||
+         Require(false, std::string(name) + " must be between 0 and 1, got " + NumberText(value), why);
+}
+
+// The rules of a part of a composed struct: false, with the part's broken rule
+// after `prefix` in *why ("mast: radius_m must be positive, got 0" with prefix
+// "mast: ", or "scale_window_m ..." with prefix "scale_" where the part's Visit
+// nests its fields under a name prefix).
 template <class Part>
-bool RequirePart(const Part& part, const std::string& name, std::string* why) {
+bool RequirePart(const Part& part, const std::string& prefix, std::string* why) {
   std::string part_why;
   if (part.IsValid(&part_why)) return true;
-  if (why != nullptr) *why = name + ": " + part_why;
-  return false;
+  return Require(false, prefix + part_why, why);
 }
 
 // Throws std::invalid_argument("<what>: <the rule broken>") unless options.IsValid.

@@ -15,10 +15,9 @@
 namespace wb {
 
 bool FloorOptions::IsValid(std::string* why) const {
-  return Require(roughness_stddev_m >= 0.0,
-                 "roughness_stddev_m must not be negative, got " + NumberText(roughness_stddev_m), why) &&
-         Require(cell_size_m > 0.0, "cell_size_m must be positive, got " + NumberText(cell_size_m), why) &&
-         Require(friction >= 0.0, "friction must not be negative, got " + NumberText(friction), why);
+  return RequireNotNegative(roughness_stddev_m, "roughness_stddev_m", why) &&
+         RequirePositive(cell_size_m, "cell_size_m", why) &&
+         RequireNotNegative(friction, "friction", why);
 }
 
 Eigen::Vector3d ObstacleSize(ObstacleKind kind) {

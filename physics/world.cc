@@ -9,14 +9,12 @@
 namespace wb {
 
 bool WorldOptions::IsValid(std::string* why) const {
-  return Require(dt_s > 0.0, "dt_s must be positive, got " + NumberText(dt_s), why) &&
+  return RequirePositive(dt_s, "dt_s", why) &&
          Require(solver_iterations >= 1,
                  "solver_iterations must be at least 1, got " + std::to_string(solver_iterations), why) &&
-         Require(gravity_mps2 >= 0.0, "gravity_mps2 must not be negative, got " + NumberText(gravity_mps2), why) &&
-         Require(max_linear_speed_mps > 0.0,
-                 "max_linear_speed_mps must be positive, got " + NumberText(max_linear_speed_mps), why) &&
-         Require(max_angular_speed_radps > 0.0,
-                 "max_angular_speed_radps must be positive, got " + NumberText(max_angular_speed_radps), why);
+         RequireNotNegative(gravity_mps2, "gravity_mps2", why) &&
+         RequirePositive(max_linear_speed_mps, "max_linear_speed_mps", why) &&
+         RequirePositive(max_angular_speed_radps, "max_angular_speed_radps", why);
 }
 
 // btDiscreteDynamicsWorld::solveConstraints runs after collision detection, so

@@ -22,8 +22,7 @@ Eigen::Vector3d GaussianVector(RandomStream& rng, double sigma) {
 }  // namespace
 
 bool OdometryNoiseOptions::IsValid(std::string* why) const {
-  return Require(encoder_noise_rpm >= 0.0, "encoder_noise_rpm must not be negative, got " + NumberText(encoder_noise_rpm),
-                 why) &&
+  return RequireNotNegative(encoder_noise_rpm, "encoder_noise_rpm", why) &&
          Require(gyro_noise_density_radps_sqrt_hz >= 0.0,
                  "gyro_noise_density_radps_sqrt_hz must not be negative, got " +
                      NumberText(gyro_noise_density_radps_sqrt_hz),
@@ -32,8 +31,7 @@ bool OdometryNoiseOptions::IsValid(std::string* why) const {
                  "gyro_random_walk_radps2_sqrt_hz must not be negative, got " +
                      NumberText(gyro_random_walk_radps2_sqrt_hz),
                  why) &&
-         Require(gyro_turn_on_bias_radps >= 0.0,
-                 "gyro_turn_on_bias_radps must not be negative, got " + NumberText(gyro_turn_on_bias_radps), why) &&
+         RequireNotNegative(gyro_turn_on_bias_radps, "gyro_turn_on_bias_radps", why) &&
          // A scale of 1 - e must stay positive: an error of 1 or more turns the gyro off or around.
          Require(gyro_scale_error >= 0.0 && gyro_scale_error < 1.0,
                  "gyro_scale_error must be in [0, 1), got " + NumberText(gyro_scale_error), why) &&
@@ -45,8 +43,7 @@ bool OdometryNoiseOptions::IsValid(std::string* why) const {
                  "accel_random_walk_mps3_sqrt_hz must not be negative, got " +
                      NumberText(accel_random_walk_mps3_sqrt_hz),
                  why) &&
-         Require(accel_turn_on_bias_mps2 >= 0.0,
-                 "accel_turn_on_bias_mps2 must not be negative, got " + NumberText(accel_turn_on_bias_mps2), why);
+         RequireNotNegative(accel_turn_on_bias_mps2, "accel_turn_on_bias_mps2", why);
 }
 
 OdometrySensors::OdometrySensors(uint64_t seed, const OdometryNoiseOptions& noise, const ScrewKinematics& nominal,

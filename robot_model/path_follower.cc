@@ -9,12 +9,10 @@
 namespace wb {
 
 bool FollowerOptions::IsValid(std::string* why) const {
-  return Require(position_gain_per_s >= 0.0,
-                 "position_gain_per_s must not be negative, got " + NumberText(position_gain_per_s), why) &&
-         Require(yaw_gain_per_s >= 0.0, "yaw_gain_per_s must not be negative, got " + NumberText(yaw_gain_per_s), why) &&
-         Require(max_speed_mps > 0.0, "max_speed_mps must be positive, got " + NumberText(max_speed_mps), why) &&
-         Require(max_yaw_rate_radps > 0.0, "max_yaw_rate_radps must be positive, got " + NumberText(max_yaw_rate_radps),
-                 why);
+  return RequireNotNegative(position_gain_per_s, "position_gain_per_s", why) &&
+         RequireNotNegative(yaw_gain_per_s, "yaw_gain_per_s", why) &&
+         RequirePositive(max_speed_mps, "max_speed_mps", why) &&
+         RequirePositive(max_yaw_rate_radps, "max_yaw_rate_radps", why);
 }
 
 double WrapAngle(double angle_rad) { return std::remainder(angle_rad, 2.0 * M_PI); }

@@ -181,12 +181,11 @@ bool TrackOptions::IsValid(std::string* why) const {
   return Require(std::find(names.begin(), names.end(), name) != names.end(),
                  "unknown track '" + name + "': expected one of " + list, why) &&
          Require(loops >= 1, "loops must be at least 1, got " + std::to_string(loops), why) &&
-         Require(speed_mps > 0.0, "speed_mps must be positive, got " + NumberText(speed_mps), why) &&
-         Require(spin_rate_radps > 0.0, "spin_rate_radps must be positive, got " + NumberText(spin_rate_radps), why) &&
-         Require(accel_mps2 > 0.0, "accel_mps2 must be positive, got " + NumberText(accel_mps2), why) &&
-         Require(spin_accel_radps2 > 0.0, "spin_accel_radps2 must be positive, got " + NumberText(spin_accel_radps2),
-                 why) &&
-         Require(settle_s >= 0.0, "settle_s must not be negative, got " + NumberText(settle_s), why) &&
+         RequirePositive(speed_mps, "speed_mps", why) &&
+         RequirePositive(spin_rate_radps, "spin_rate_radps", why) &&
+         RequirePositive(accel_mps2, "accel_mps2", why) &&
+         RequirePositive(spin_accel_radps2, "spin_accel_radps2", why) &&
+         RequireNotNegative(settle_s, "settle_s", why) &&
          Require(spin_warmup_turns >= 0,
                  "spin_warmup_turns must not be negative, got " + std::to_string(spin_warmup_turns), why) &&
          Require(finite_start, "start must be a finite pose", why);

@@ -27,35 +27,25 @@ bool Rm3Options::IsValid(std::string* why) const {
   const auto text = [](const Eigen::Vector3d& v) {
     return "(" + NumberText(v.x()) + ", " + NumberText(v.y()) + ", " + NumberText(v.z()) + ")";
   };
-  return Require(chassis_mass_kg > 0.0, "chassis_mass_kg must be positive, got " + NumberText(chassis_mass_kg), why) &&
+  return RequirePositive(chassis_mass_kg, "chassis_mass_kg", why) &&
          Require((chassis_size_m.array() > 0.0).all(),
                  "chassis_size_m must be positive along x, y and z, got " + text(chassis_size_m), why) &&
-         Require(chassis_bottom_height_m > 0.0,
-                 "chassis_bottom_height_m must be positive, got " + NumberText(chassis_bottom_height_m), why) &&
-         Require(com_height_m > 0.0, "com_height_m must be positive, got " + NumberText(com_height_m), why) &&
-         Require(screw_x_m > 0.0, "screw_x_m must be positive, got " + NumberText(screw_x_m), why) &&
-         Require(screw_y_m > 0.0, "screw_y_m must be positive, got " + NumberText(screw_y_m), why) &&
-         Require(screw_length_m > 0.0, "screw_length_m must be positive, got " + NumberText(screw_length_m), why) &&
+         RequirePositive(chassis_bottom_height_m, "chassis_bottom_height_m", why) &&
+         RequirePositive(com_height_m, "com_height_m", why) &&
+         RequirePositive(screw_x_m, "screw_x_m", why) &&
+         RequirePositive(screw_y_m, "screw_y_m", why) &&
+         RequirePositive(screw_length_m, "screw_length_m", why) &&
          Require(support_probes_per_screw >= 1,
                  "support_probes_per_screw must be at least 1, got " + std::to_string(support_probes_per_screw), why) &&
-         Require(support_stiffness_N_per_m > 0.0,
-                 "support_stiffness_N_per_m must be positive, got " + NumberText(support_stiffness_N_per_m), why) &&
-         Require(support_damping_Ns_per_m >= 0.0,
-                 "support_damping_Ns_per_m must not be negative, got " + NumberText(support_damping_Ns_per_m), why) &&
-         Require(support_ray_reach_m >= 0.0,
-                 "support_ray_reach_m must not be negative, got " + NumberText(support_ray_reach_m), why) &&
-         Require(traction_coefficient >= 0.0,
-                 "traction_coefficient must not be negative, got " + NumberText(traction_coefficient), why) &&
-         Require(traction_slip_velocity_mps > 0.0,
-                 "traction_slip_velocity_mps must be positive, got " + NumberText(traction_slip_velocity_mps), why) &&
-         Require(thread_friction_coefficient >= 0.0,
-                 "thread_friction_coefficient must not be negative, got " + NumberText(thread_friction_coefficient),
-                 why) &&
-         Require(thread_slip_velocity_mps > 0.0,
-                 "thread_slip_velocity_mps must be positive, got " + NumberText(thread_slip_velocity_mps), why) &&
-         Require(motor_time_constant_s > 0.0,
-                 "motor_time_constant_s must be positive, got " + NumberText(motor_time_constant_s), why) &&
-         RequirePart(mast, "mast", why) && RequirePart(layout, "layout", why);
+         RequirePositive(support_stiffness_N_per_m, "support_stiffness_N_per_m", why) &&
+         RequireNotNegative(support_damping_Ns_per_m, "support_damping_Ns_per_m", why) &&
+         RequireNotNegative(support_ray_reach_m, "support_ray_reach_m", why) &&
+         RequireNotNegative(traction_coefficient, "traction_coefficient", why) &&
+         RequirePositive(traction_slip_velocity_mps, "traction_slip_velocity_mps", why) &&
+         RequireNotNegative(thread_friction_coefficient, "thread_friction_coefficient", why) &&
+         RequirePositive(thread_slip_velocity_mps, "thread_slip_velocity_mps", why) &&
+         RequirePositive(motor_time_constant_s, "motor_time_constant_s", why) &&
+         RequirePart(mast, "mast: ", why) && RequirePart(layout, "layout: ", why);
 }
 
 Rm3Robot::Rm3Robot(World& world, const Rm3Options& options, const Eigen::Isometry3d& T_world_robot)

@@ -174,11 +174,11 @@ class StatsGatherer {
 }  // namespace
 
 bool SimulationOptions::IsValid(std::string* why) const {
-  if (!RequirePart(track, "track", why) || !RequirePart(world, "world", why) ||
-      !RequirePart(arena.floor, "arena.floor", why) || !RequirePart(robot, "robot", why) ||
-      !RequirePart(follower, "follower", why) || !RequirePart(odometry, "odometry", why) ||
-      !RequirePart(hall, "hall", why) ||
-      !Require(sensor_rate_hz > 0.0, "sensor_rate_hz must be positive, got " + NumberText(sensor_rate_hz), why)) {
+  if (!RequirePart(track, "track: ", why) || !RequirePart(world, "world: ", why) ||
+      !RequirePart(arena.floor, "arena.floor: ", why) || !RequirePart(robot, "robot: ", why) ||
+      !RequirePart(follower, "follower: ", why) || !RequirePart(odometry, "odometry: ", why) ||
+      !RequirePart(hall, "hall: ", why) ||
+      !RequirePositive(sensor_rate_hz, "sensor_rate_hz", why)) {
     return false;
   }
   const double ratio = 1.0 / (sensor_rate_hz * world.dt_s);
@@ -186,8 +186,7 @@ bool SimulationOptions::IsValid(std::string* why) const {
                  "sensor_rate_hz must divide the physics rate " + NumberText(1.0 / world.dt_s) +
                      " Hz (e.g. 100, 50, 20 or 10 Hz), got " + NumberText(sensor_rate_hz),
                  why) &&
-         Require(max_duration_s >= 0.0, "max_duration_s must not be negative, got " + NumberText(max_duration_s),
-                 why) &&
+         RequireNotNegative(max_duration_s, "max_duration_s", why) &&
          MastFaultsAreValid(mast_faults, why);
 }
 

@@ -13,29 +13,21 @@
 namespace wb {
 
 bool MastOptions::IsValid(std::string* why) const {
-  return Require(radius_m > 0.0, "radius_m must be positive, got " + NumberText(radius_m), why) &&
-         Require(mass_kg > 0.0, "mass_kg must be positive, got " + NumberText(mass_kg), why) &&
+  return RequirePositive(radius_m, "radius_m", why) &&
+         RequirePositive(mass_kg, "mass_kg", why) &&
          // The rest pose under gravity divides by it (EquilibriumRad).
-         Require(stiffness_Nm_per_rad > 0.0,
-                 "stiffness_Nm_per_rad must be positive, got " + NumberText(stiffness_Nm_per_rad), why) &&
-         Require(damping_ratio >= 0.0, "damping_ratio must not be negative, got " + NumberText(damping_ratio), why) &&
+         RequirePositive(stiffness_Nm_per_rad, "stiffness_Nm_per_rad", why) &&
+         RequireNotNegative(damping_ratio, "damping_ratio", why) &&
          Require(max_deflection_rad > 0.0 && max_deflection_rad <= 0.5 * M_PI,
                  "max_deflection_rad must be in (0, pi/2], got " + NumberText(max_deflection_rad), why) &&
-         Require(friction >= 0.0, "friction must not be negative, got " + NumberText(friction), why) &&
-         Require(contact_distance_m >= 0.0,
-                 "contact_distance_m must not be negative, got " + NumberText(contact_distance_m), why) &&
-         Require(activation_margin_m >= 0.0,
-                 "activation_margin_m must not be negative, got " + NumberText(activation_margin_m), why) &&
-         Require(settled_deflection_rad >= 0.0,
-                 "settled_deflection_rad must not be negative, got " + NumberText(settled_deflection_rad), why) &&
-         Require(settled_rate_radps >= 0.0,
-                 "settled_rate_radps must not be negative, got " + NumberText(settled_rate_radps), why) &&
-         Require(broken_damping_Nms_per_rad >= 0.0,
-                 "broken_damping_Nms_per_rad must not be negative, got " + NumberText(broken_damping_Nms_per_rad), why) &&
-         Require(stuck_breakaway_torque_Nm > 0.0,
-                 "stuck_breakaway_torque_Nm must be positive, got " + NumberText(stuck_breakaway_torque_Nm), why) &&
-         Require(stuck_stiffness_Nm_per_rad > 0.0,
-                 "stuck_stiffness_Nm_per_rad must be positive, got " + NumberText(stuck_stiffness_Nm_per_rad), why);
+         RequireNotNegative(friction, "friction", why) &&
+         RequireNotNegative(contact_distance_m, "contact_distance_m", why) &&
+         RequireNotNegative(activation_margin_m, "activation_margin_m", why) &&
+         RequireNotNegative(settled_deflection_rad, "settled_deflection_rad", why) &&
+         RequireNotNegative(settled_rate_radps, "settled_rate_radps", why) &&
+         RequireNotNegative(broken_damping_Nms_per_rad, "broken_damping_Nms_per_rad", why) &&
+         RequirePositive(stuck_breakaway_torque_Nm, "stuck_breakaway_torque_Nm", why) &&
+         RequirePositive(stuck_stiffness_Nm_per_rad, "stuck_stiffness_Nm_per_rad", why);
 }
 
 WhiskerMast::WhiskerMast(World& world, btRigidBody* robot_body, const btTransform& T_body_whisker,

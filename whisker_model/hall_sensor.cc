@@ -35,18 +35,13 @@ int16_t WithLatchedLowNibble(int16_t code, uint16_t low_nibble) {
 }  // namespace
 
 bool HallSensorOptions::IsValid(std::string* why) const {
-  return Require(noise_sigma_mT >= 0.0, "noise_sigma_mT must not be negative, got " + NumberText(noise_sigma_mT),
-                 why) &&
-         Require(linear_range_mT > 0.0, "linear_range_mT must be positive, got " + NumberText(linear_range_mT), why) &&
-         Require(lsb_mT > 0.0, "lsb_mT must be positive, got " + NumberText(lsb_mT), why) &&
-         Require(polarization_scale_sigma >= 0.0,
-                 "polarization_scale_sigma must not be negative, got " + NumberText(polarization_scale_sigma), why) &&
-         Require(sensor_offset_sigma_m >= 0.0,
-                 "sensor_offset_sigma_m must not be negative, got " + NumberText(sensor_offset_sigma_m), why) &&
-         Require(sensor_tilt_sigma_rad >= 0.0,
-                 "sensor_tilt_sigma_rad must not be negative, got " + NumberText(sensor_tilt_sigma_rad), why) &&
-         Require(field_offset_sigma_mT >= 0.0,
-                 "field_offset_sigma_mT must not be negative, got " + NumberText(field_offset_sigma_mT), why);
+  return RequireNotNegative(noise_sigma_mT, "noise_sigma_mT", why) &&
+         RequirePositive(linear_range_mT, "linear_range_mT", why) &&
+         RequirePositive(lsb_mT, "lsb_mT", why) &&
+         RequireNotNegative(polarization_scale_sigma, "polarization_scale_sigma", why) &&
+         RequireNotNegative(sensor_offset_sigma_m, "sensor_offset_sigma_m", why) &&
+         RequireNotNegative(sensor_tilt_sigma_rad, "sensor_tilt_sigma_rad", why) &&
+         RequireNotNegative(field_offset_sigma_mT, "field_offset_sigma_mT", why);
 }
 
 HallUnitVariation DrawHallUnitVariation(uint64_t seed, int whisker_index,

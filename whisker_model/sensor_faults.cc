@@ -188,8 +188,7 @@ bool SensorHealthOptions::IsValid(std::string* why) const {
          // One frame cannot repeat: with 1 every reading would be frozen.
          Require(frozen_frames_to_fault >= 2,
                  "frozen_frames_to_fault must be at least 2, got " + std::to_string(frozen_frames_to_fault), why) &&
-         Require(implausible_residual_mT > 0.0,
-                 "implausible_residual_mT must be positive, got " + NumberText(implausible_residual_mT), why) &&
+         RequirePositive(implausible_residual_mT, "implausible_residual_mT", why) &&
          Require(implausible_frames_to_fault >= 1,
                  "implausible_frames_to_fault must be at least 1, got " + std::to_string(implausible_frames_to_fault),
                  why) &&

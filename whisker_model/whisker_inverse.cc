@@ -102,14 +102,11 @@ bool CalibrationSweepOptions::IsValid(std::string* why) const {
 bool WhiskerInverseOptions::IsValid(std::string* why) const {
   return Require(max_iterations >= 1, "max_iterations must be at least 1, got " + std::to_string(max_iterations),
                  why) &&
-         Require(step_tolerance_rad >= 0.0,
-                 "step_tolerance_rad must not be negative, got " + NumberText(step_tolerance_rad), why) &&
-         Require(jacobian_step_rad > 0.0, "jacobian_step_rad must be positive, got " + NumberText(jacobian_step_rad),
-                 why) &&
+         RequireNotNegative(step_tolerance_rad, "step_tolerance_rad", why) &&
+         RequirePositive(jacobian_step_rad, "jacobian_step_rad", why) &&
          Require(max_inclination_rad > 0.0 && max_inclination_rad < kPi,
                  "max_inclination_rad must be in (0, pi), got " + NumberText(max_inclination_rad), why) &&
-         Require(contact_threshold_sigmas > 0.0,
-                 "contact_threshold_sigmas must be positive, got " + NumberText(contact_threshold_sigmas), why);
+         RequirePositive(contact_threshold_sigmas, "contact_threshold_sigmas", why);
 }
 
 std::vector<CalibrationSample> SimulateCalibrationSweep(uint64_t seed, int whisker_index,

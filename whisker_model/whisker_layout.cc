@@ -8,8 +8,8 @@
 namespace wb {
 
 bool WhiskerLayoutOptions::IsValid(std::string* why) const {
-  if (!Require(mast_length_m > 0.0, "mast_length_m must be positive, got " + NumberText(mast_length_m), why) ||
-      !Require(pitch_m > 0.0, "pitch_m must be positive, got " + NumberText(pitch_m), why)) {
+  if (!RequirePositive(mast_length_m, "mast_length_m", why) ||
+      !RequirePositive(pitch_m, "pitch_m", why)) {
     return false;
   }
   for (size_t k = 0; k + 1 < bottom_array_y_m.size(); ++k) {
@@ -21,11 +21,9 @@ bool WhiskerLayoutOptions::IsValid(std::string* why) const {
       return false;
     }
   }
-  return Require(bottom_pivot_height_m > 0.0,
-                 "bottom_pivot_height_m must be positive, got " + NumberText(bottom_pivot_height_m), why) &&
-         Require(side_array_y_m > 0.0, "side_array_y_m must be positive, got " + NumberText(side_array_y_m), why) &&
-         Require(side_pivot_height_m > 0.0,
-                 "side_pivot_height_m must be positive, got " + NumberText(side_pivot_height_m), why) &&
+  return RequirePositive(bottom_pivot_height_m, "bottom_pivot_height_m", why) &&
+         RequirePositive(side_array_y_m, "side_array_y_m", why) &&
+         RequirePositive(side_pivot_height_m, "side_pivot_height_m", why) &&
          // From horizontal (pi/2) to straight down (pi), see MakeRm3WhiskerLayout.
          Require(side_tilt_rad >= 0.5 * M_PI && side_tilt_rad <= M_PI,
                  "side_tilt_rad must be in [pi/2, pi], got " + NumberText(side_tilt_rad), why);

@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <vector>
 
-#include "slam/internal/option_rules.h"
+#include "common/option_rules.h"
 
 namespace wb {
 
 bool HeadingDriftTrackerOptions::IsValid(std::string* why) const {
-  return internal::RequirePositive(heading_drift_window_s, "heading_drift_window_s", why) &&
-         internal::PartIsValid(fit, "heading_drift_", why);
+  return RequirePositive(heading_drift_window_s, "heading_drift_window_s", why) &&
+         RequirePart(fit, "heading_drift_", why);
 }
 
 namespace core {

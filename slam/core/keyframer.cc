@@ -2,14 +2,14 @@
 
 #include <cmath>
 
-#include "slam/internal/option_rules.h"
+#include "common/option_rules.h"
 
 namespace wb {
 
 bool KeyframerOptions::IsValid(std::string* why) const {
-  return internal::RequirePositive(keyframe_distance_m, "keyframe_distance_m", why) &&
-         internal::RequirePositive(keyframe_rotation_rad, "keyframe_rotation_rad", why) &&
-         internal::RequirePositive(node_voxel_m, "node_voxel_m", why);
+  return RequirePositive(keyframe_distance_m, "keyframe_distance_m", why) &&
+         RequirePositive(keyframe_rotation_rad, "keyframe_rotation_rad", why) &&
+         RequirePositive(node_voxel_m, "node_voxel_m", why);
 }
 
 namespace core {

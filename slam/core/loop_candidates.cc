@@ -3,16 +3,16 @@
 #include <algorithm>
 #include <cmath>
 
-#include "slam/internal/option_rules.h"
+#include "common/option_rules.h"
 
 namespace wb {
 
 bool LoopCandidateOptions::IsValid(std::string* why) const {
-  return internal::RequireNotNegative(loop_min_travel_gap_m, "loop_min_travel_gap_m", why) &&
-         internal::RequirePositive(loop_search_radius_m, "loop_search_radius_m", why) &&
-         internal::RequirePositive(loop_target_window_m, "loop_target_window_m", why) &&
-         internal::RequireAtLeast(loop_max_candidates, 0, "loop_max_candidates", why) &&
-         internal::RequireAtLeast(loop_target_min_points, 1, "loop_target_min_points", why);
+  return RequireNotNegative(loop_min_travel_gap_m, "loop_min_travel_gap_m", why) &&
+         RequirePositive(loop_search_radius_m, "loop_search_radius_m", why) &&
+         RequirePositive(loop_target_window_m, "loop_target_window_m", why) &&
+         RequireAtLeast(loop_max_candidates, 0, "loop_max_candidates", why) &&
+         RequireAtLeast(loop_target_min_points, 1, "loop_target_min_points", why);
 }
 
 namespace core {

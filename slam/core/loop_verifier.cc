@@ -3,29 +3,27 @@
 #include <cmath>
 #include <vector>
 
-#include "slam/internal/option_rules.h"
+#include "common/option_rules.h"
 
 namespace wb {
 
 bool VerificationOptions::IsValid(std::string* why) const {
-  using internal::RequireNotNegative;
-  using internal::RequirePositive;
   return RequirePositive(icp_coarse_correspondence_m, "icp_coarse_correspondence_m", why) &&
          Require(icp_fine_correspondence_m > 0.0 && icp_fine_correspondence_m <= icp_coarse_correspondence_m,
                  "icp_fine_correspondence_m must be positive and at most icp_coarse_correspondence_m (" +
-                     internal::Shown(icp_coarse_correspondence_m) + "), got " +
-                     internal::Shown(icp_fine_correspondence_m),
+                     NumberText(icp_coarse_correspondence_m) + "), got " +
+                     NumberText(icp_fine_correspondence_m),
                  why) &&
-         internal::RequireAtLeast(icp_max_iterations, 1, "icp_max_iterations", why) &&
+         RequireAtLeast(icp_max_iterations, 1, "icp_max_iterations", why) &&
          RequirePositive(inlier_distance_m, "inlier_distance_m", why) &&
-         internal::RequireFraction(min_inlier_ratio, "min_inlier_ratio", why) &&
+         RequireFraction(min_inlier_ratio, "min_inlier_ratio", why) &&
          RequirePositive(max_inlier_rmse_m, "max_inlier_rmse_m", why) &&
          RequirePositive(max_correction_m, "max_correction_m", why) &&
          RequirePositive(max_correction_rad, "max_correction_rad", why) &&
-         internal::RequireAtLeast(ambiguity_restarts, 0, "ambiguity_restarts", why) &&
+         RequireAtLeast(ambiguity_restarts, 0, "ambiguity_restarts", why) &&
          RequireNotNegative(ambiguity_tolerance_m, "ambiguity_tolerance_m", why) &&
          RequireNotNegative(ambiguity_tolerance_rad, "ambiguity_tolerance_rad", why) &&
-         internal::RequireFraction(ambiguity_inlier_fraction, "ambiguity_inlier_fraction", why);
+         RequireFraction(ambiguity_inlier_fraction, "ambiguity_inlier_fraction", why);
 }
 
 namespace core {

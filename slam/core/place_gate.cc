@@ -4,12 +4,12 @@
 #include <cmath>
 #include <limits>
 
-#include "slam/internal/option_rules.h"
+#include "common/option_rules.h"
 
 namespace wb {
 
 bool PlaceGateOptions::IsValid(std::string* why) const {
-  return internal::RequireAtLeast(place_window_frames, 1, "place_window_frames", why);
+  return RequireAtLeast(place_window_frames, 1, "place_window_frames", why);
 }
 
 namespace core {

@@ -3,13 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "slam/internal/option_rules.h"
+#include "common/option_rules.h"
 
 namespace wb {
 
 bool PoseGraphOptions::IsValid(std::string* why) const {
-  using internal::RequireNotNegative;
-  using internal::RequirePositive;
   return RequireNotNegative(odom_sigma_along_per_m, "odom_sigma_along_per_m", why) &&
          RequireNotNegative(odom_sigma_lateral_per_m, "odom_sigma_lateral_per_m", why) &&
          RequireNotNegative(odom_sigma_yaw_per_rad, "odom_sigma_yaw_per_rad", why) &&
@@ -19,7 +17,7 @@ bool PoseGraphOptions::IsValid(std::string* why) const {
          RequirePositive(odom_sigma_floor_rad, "odom_sigma_floor_rad", why) &&
          RequirePositive(loop_sigma_m, "loop_sigma_m", why) && RequirePositive(loop_sigma_rad, "loop_sigma_rad", why) &&
          RequireNotNegative(loop_huber_scale, "loop_huber_scale", why) &&
-         internal::RequireAtLeast(optimiser_iterations, 0, "optimiser_iterations", why);
+         RequireAtLeast(optimiser_iterations, 0, "optimiser_iterations", why);
 }
 
 namespace core {

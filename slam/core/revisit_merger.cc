@@ -3,15 +3,15 @@
 #include <cmath>
 #include <limits>
 
-#include "slam/internal/option_rules.h"
+#include "common/option_rules.h"
 
 namespace wb {
 
 bool RevisitMergeOptions::IsValid(std::string* why) const {
-  return internal::RequireNotNegative(merge_lag_m, "merge_lag_m", why) &&
-         internal::RequireNotNegative(merge_radius_m, "merge_radius_m", why) &&
-         internal::RequireNotNegative(merge_max_yaw_rad, "merge_max_yaw_rad", why) &&
-         internal::RequireAtLeast(merge_kept_passes, 1, "merge_kept_passes", why);
+  return RequireNotNegative(merge_lag_m, "merge_lag_m", why) &&
+         RequireNotNegative(merge_radius_m, "merge_radius_m", why) &&
+         RequireNotNegative(merge_max_yaw_rad, "merge_max_yaw_rad", why) &&
+         RequireAtLeast(merge_kept_passes, 1, "merge_kept_passes", why);
 }
 
 namespace core {

@@ -2,13 +2,13 @@
 
 #include <cmath>
 
-#include "slam/internal/option_rules.h"
+#include "common/option_rules.h"
 
 namespace wb {
 
 bool ScaleTrackerOptions::IsValid(std::string* why) const {
-  return internal::RequireNotNegative(scale_refresh_change, "scale_refresh_change", why) &&
-         internal::PartIsValid(estimator, "scale_", why);
+  return RequireNotNegative(scale_refresh_change, "scale_refresh_change", why) &&
+         RequirePart(estimator, "scale_", why);
 }
 
 namespace core {

@@ -1,13 +1,13 @@
 #include "slam/core/scan_builder.h"
 
-#include "slam/internal/option_rules.h"
+#include "common/option_rules.h"
 
 namespace wb {
 
 bool ScanOptions::IsValid(std::string* why) const {
-  return internal::RequirePositive(scan_end_gap_m, "scan_end_gap_m", why) &&
-         internal::RequirePositive(scan_max_length_m, "scan_max_length_m", why) &&
-         internal::RequireAtLeast(scan_min_points, 1, "scan_min_points", why);
+  return RequirePositive(scan_end_gap_m, "scan_end_gap_m", why) &&
+         RequirePositive(scan_max_length_m, "scan_max_length_m", why) &&
+         RequireAtLeast(scan_min_points, 1, "scan_min_points", why);
 }
 
 namespace core {

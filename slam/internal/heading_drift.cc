@@ -3,7 +3,7 @@
 #include <Eigen/Dense>
 #include <stdexcept>
 
-#include "slam/internal/option_rules.h"
+#include "common/option_rules.h"
 
 namespace wb {
 namespace internal {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "slam/internal/option_rules.h"
+#include "common/option_rules.h"
 
 namespace wb {
 namespace internal {

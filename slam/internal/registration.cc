@@ -14,7 +14,7 @@
 #include <numeric>
 #include <stdexcept>
 
-#include "slam/internal/option_rules.h"
+#include "common/option_rules.h"
 
 namespace wb {
 namespace internal {

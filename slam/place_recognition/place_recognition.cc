@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "slam/internal/option_rules.h"
+#include "common/option_rules.h"
 
 namespace wb {
 
@@ -177,24 +177,23 @@ std::string Number(double v) {
 }  // namespace
 
 bool SuperTemplateOptions::IsValid(std::string* why) const {
-  return internal::RequireAtLeast(window_frames, 1, "window_frames", why);
+  return RequireAtLeast(window_frames, 1, "window_frames", why);
 }
 
 bool TemplateMemoryOptions::IsValid(std::string* why) const {
-  return internal::RequireAtLeast(min_gap, 0, "min_gap", why) &&
+  return RequireAtLeast(min_gap, 0, "min_gap", why) &&
          (std::isfinite(s_thresh) || Require(false, "s_thresh must be a finite number", why));
 }
 
 bool SpinCalibrationOptions::IsValid(std::string* why) const {
-  using internal::Shown;
-  return internal::RequireAtLeast(min_gap, 0, "min_gap", why) &&
-         Require(k1 >= 0.0 && k1 < 1.0, "k1 must be at least 0 and below 1, got " + Shown(k1), why) &&
+  return RequireAtLeast(min_gap, 0, "min_gap", why) &&
+         Require(k1 >= 0.0 && k1 < 1.0, "k1 must be at least 0 and below 1, got " + NumberText(k1), why) &&
          Require(descent_fraction > 0.0 && descent_fraction < 1.0,
-                 "descent_fraction must be above 0 and below 1, got " + Shown(descent_fraction), why) &&
-         internal::RequireNotNegative(descent_fit_low, "descent_fit_low", why) &&
+                 "descent_fraction must be above 0 and below 1, got " + NumberText(descent_fraction), why) &&
+         RequireNotNegative(descent_fit_low, "descent_fit_low", why) &&
          Require(descent_fit_high > descent_fit_low && descent_fit_high <= 1.0,
-                 "descent_fit_high must be above descent_fit_low (" + Shown(descent_fit_low) + ") and at most 1, got " +
-                     Shown(descent_fit_high),
+                 "descent_fit_high must be above descent_fit_low (" + NumberText(descent_fit_low) + ") and at most 1, got " +
+                     NumberText(descent_fit_high),
                  why);
 }
 

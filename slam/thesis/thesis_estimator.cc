@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "slam/internal/keyframe_correction.h"
-#include "slam/internal/option_rules.h"
+#include "common/option_rules.h"
 #include "slam/internal/pose_graph.h"
 #include "slam/internal/registration.h"
 #include "slam/internal/se2.h"
@@ -13,9 +13,6 @@
 namespace wb {
 
 bool ThesisOptions::IsValid(std::string* why) const {
-  using internal::RequireAtLeast;
-  using internal::RequireNotNegative;
-  using internal::RequirePositive;
   return FieldsAreFinite(*this, why) && RequirePositive(trans_for_mapupdate_m, "trans_for_mapupdate_m", why) &&
          RequireNotNegative(vg_size_for_input_m, "vg_size_for_input_m", why) &&
          RequireNotNegative(vg_size_for_map_m, "vg_size_for_map_m", why) &&

@@ -14,5 +14,6 @@ void AddStudyCommand(CLI::App& app);
 void AddRenderCommand(CLI::App& app);
 void AddCalibrateCommand(CLI::App& app);
 void AddEstimatorsCommand(CLI::App& app);
+void AddMergeCommand(CLI::App& app);
 
 }  // namespace wb

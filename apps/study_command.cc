@@ -11,7 +11,9 @@
 #include "study/dataset_cache.h"
 #include "study/run_summary.h"
 #include "study/study_plan.h"
+#include "study/seed_list.h"
 #include "study/study_runner.h"
+#include "study/study_shard.h"
 
 namespace wb {
 
@@ -22,6 +24,8 @@ struct StudyArgs {
   StudyOptions options;
   std::string estimator_parameters;
   std::vector<std::string> places;  // calibration phase
+  std::string seeds;                 // seed_list.h
+  std::string shard;                 // "K/N"
   bool resimulate = false;
   bool quiet = false;
 };
@@ -91,10 +95,12 @@ void RunStudyCommand(StudyArgs& args) {
   if (!args.estimator_parameters.empty()) {
     options.replay.estimator_parameters = ReadJsonObjectArgument(args.estimator_parameters, "--slam-params");
   }
+  if (!args.seeds.empty()) options.seeds = ParseSeedList(args.seeds);
+  if (!args.shard.empty()) options.shard = ParseStudyShard(args.shard);
   const StudyPlan plan = PlanStudy(options);  // a bad grid fails before any simulation
   const auto start = std::chrono::steady_clock::now();
   const std::map<DatasetKey, std::string> datasets =
-      RecordDatasets(plan.datasets, options.output_dir, options.jobs, args);
+      RecordDatasets(ShardDatasets(plan, options.shard), options.output_dir, options.jobs, args);
 
   int reused = 0;
   ProgressLine progress("replays");
@@ -106,6 +112,15 @@ void RunStudyCommand(StudyArgs& args) {
   });
   if (!args.quiet) progress.Finish();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const std::string phase_dir = options.output_dir + "/" + StudyPhaseName(plan.phase);
+  if (!options.shard.whole()) {
+    std::printf("shard        %d of %d: %zu replays, %d reused from an earlier run of this build\n", options.shard.index,
+                options.shard.count, study.runs.size(), reused);
+    std::printf("manifest     %s/%s\n", phase_dir.c_str(), ShardManifestPath(options.shard).c_str());
+    std::printf("then         whiskerbench merge OUT %s (with every shard's folder)\n", options.output_dir.c_str());
+    std::printf("wall time    %.1f s with %d job(s)\n", wall_s, options.jobs);
+    return;
+  }
 
   std::printf("%-8s %-14s %-10s %12s %12s %9s %8s %19s\n", "track", "faults", "estimator", "odom_rmse_m",
               "est_rmse_m", "diff_pct", "better", "loops acc/rej/false");
@@ -119,7 +134,6 @@ void RunStudyCommand(StudyArgs& args) {
       }
     }
   }
-  const std::string phase_dir = options.output_dir + "/" + StudyPhaseName(plan.phase);
   std::printf("(means over %zu configuration(s) x %zu seed(s), final loop of %d)\n", plan.configurations.size(),
               plan.seeds.size(), plan.loops);
   std::printf("report       %s/report.md\nresults      %s/study.json\n", phase_dir.c_str(), phase_dir.c_str());
@@ -151,7 +165,15 @@ void AddStudyCommand(CLI::App& app) {
       ->delimiter(',')
       ->capture_default_str();
   cmd->add_option("--loops", args->options.loops, "Loops per track (default: 3; final: 5)");
-  cmd->add_option("--seeds", args->options.seeds, "Seeds per track (default: 5 in phase 2, else 1)");
+  cmd->add_option("--seeds", args->seeds,
+                  "Dataset seeds: a range, a list or both, e.g. 100-119 or 1,2,5 (default: --seed; phase 2: 5 from "
+                  "--seed)");
+  cmd->add_option("--shard", args->shard,
+                  "Run only shard K of N of the cells (K/N, e.g. 2/4), for GNU parallel or a Slurm job array; join "
+                  "the shards with whiskerbench merge (docs/study.md)");
+  cmd->add_flag("--decode-per-replay", [args](int64_t) { args->options.decode_once = false; },
+                "Read and decode the recording for every replay instead of once per recording (the same results, "
+                "slower; for checking that they are the same)");
   cmd->add_option("-j,--jobs", args->options.jobs, "Simulations and replays in parallel; results do not depend on it")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

@@ -2,6 +2,7 @@
 # estimator, scored against ground truth, written as a run folder.
 add_library(wb_replay
   dataset_parameters.cc
+  decoded_recording.cc
   frame_poses.cc
   metrics.cc
   metrics_options.cc

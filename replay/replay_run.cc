@@ -7,6 +7,7 @@
 #include "common/file_util.h"
 #include "io/dataset_reader.h"
 #include "replay/dataset_parameters.h"
+#include "replay/decoded_recording.h"
 #include "replay/frame_poses.h"
 #include "replay/run_outputs.h"
 #include "replay/run_scoring.h"
@@ -49,11 +50,11 @@ void ReviseWithOptimisedTrajectory(const Estimator& estimator, FrameSpool& frame
 }
 
 // What the run was: the dataset, the configuration, the estimator, the options.
-void DescribeRun(const std::string& dataset_path, const DatasetHeader& header, const ReplayOptions& options,
-                 const WhiskerMask& mask, const Estimator& estimator, RunResult& run) {
+void DescribeRun(const std::string& dataset_path, const std::string& dataset_sha256, const DatasetHeader& header,
+                 const ReplayOptions& options, const WhiskerMask& mask, const Estimator& estimator, RunResult& run) {
   run.whiskerbench_version = WHISKERBENCH_VERSION;
-  run.dataset = {dataset_path,  Sha256OfFile(dataset_path), header.seed,          header.track,
-                 header.loops, header.library,             header.sensor_rate_hz};
+  run.dataset = {dataset_path,  dataset_sha256, header.seed,          header.track,
+                 header.loops, header.library, header.sensor_rate_hz};
   run.configuration = options.configuration;
   run.enabled_whiskers = static_cast<int>(mask.count());
   run.estimator = estimator.name();
@@ -61,6 +62,108 @@ void DescribeRun(const std::string& dataset_path, const DatasetHeader& header, c
   run.estimator_overrides = options.estimator_parameters;
   run.build_id = ProgramBuildId();
   run.parameters = {options.map_voxel_size_m, options.zeroing_frames, options.inverse.contact_threshold_sigmas};
+}
+
+// Where a replay's frames come from: a recording through the sensor front
+// end, or a recording decoded once for a study (decoded_recording.h).
+class FrameSource {
+ public:
+  // Gets the ground-truth pose and the estimator's input of each frame in order.
+  using Visitor = std::function<void(const Eigen::Isometry3d& T_world_robot, const EstimatorFrame& input)>;
+  virtual ~FrameSource() = default;
+  virtual const std::string& dataset_path() const = 0;
+  virtual const std::string& dataset_sha256() const = 0;
+  virtual const DatasetHeader& header() const = 0;
+  // Returns the number of recorded frames.
+  virtual uint64_t ForEachFrame(const Visitor& visit) = 0;
+  // After ForEachFrame:
+  virtual const RecordSpool<double>& tip_errors_m() const = 0;
+  virtual SensorFaultReport FaultReport() const = 0;
+};
+
+class RecordingSource : public FrameSource {
+ public:
+  RecordingSource(const std::string& path, const WhiskerMask& mask, const ReplayOptions& options)
+      : path_(path), reader_(path), front_end_(reader_.header(), mask, options) {}
+  const std::string& dataset_path() const override { return path_; }
+  const std::string& dataset_sha256() const override {
+    if (sha256_.empty()) sha256_ = Sha256OfFile(path_);
+    return sha256_;
+  }
+  const DatasetHeader& header() const override { return reader_.header(); }
+  uint64_t ForEachFrame(const Visitor& visit) override {
+    const auto pass_on = [&](const SimFrame& frame, const EstimatorFrame& input) { visit(frame.T_world_robot, input); };
+    return reader_.ForEachFrame([&](const SimFrame& recorded) { front_end_.Add(recorded, pass_on); });
+  }
+  const RecordSpool<double>& tip_errors_m() const override { return front_end_.tip_errors_m(); }
+  SensorFaultReport FaultReport() const override { return front_end_.FaultReport(); }
+
+ private:
+  std::string path_;
+  mutable std::string sha256_;
+  DatasetReader reader_;
+  SensorFrontEnd front_end_;
+};
+
+class DecodedSource : public FrameSource {
+ public:
+  DecodedSource(const DecodedRecording& decoded, const WhiskerMask& mask) : decoded_(decoded), mask_(mask) {}
+  const std::string& dataset_path() const override { return decoded_.dataset_path; }
+  const std::string& dataset_sha256() const override { return decoded_.dataset_sha256; }
+  const DatasetHeader& header() const override { return decoded_.header; }
+  uint64_t ForEachFrame(const Visitor& visit) override {
+    for (const DecodedFrame& frame : decoded_.frames) visit(frame.T_world_robot, MaskedInput(frame, mask_, &tip_errors_m_));
+    return decoded_.frames.size();
+  }
+  const RecordSpool<double>& tip_errors_m() const override { return tip_errors_m_; }
+  SensorFaultReport FaultReport() const override { return MaskedFaultReport(decoded_.fault_report, mask_); }
+
+ private:
+  const DecodedRecording& decoded_;
+  WhiskerMask mask_;
+  RecordSpool<double> tip_errors_m_{"tip errors"};
+};
+
+// The estimator over every frame of `source`, scored and written to output_dir.
+ReplayResult Replay(FrameSource& source, const ReplayOptions& options, const WhiskerMask& mask, Estimator& estimator,
+                    const std::string& output_dir, const std::function<void(double)>& on_progress) {
+  const Track track = MakeTrack(TrackOptionsOfDataset(source.header()));
+  FrameSpool frame_poses("frame poses");
+  int64_t last_stamp_ns = 0;
+  ReplayResult result;
+  const auto process = [&](const Eigen::Isometry3d& T_world_robot_true, const EstimatorFrame& input) {
+    const auto process_start = std::chrono::steady_clock::now();
+    const Eigen::Isometry3d T_world_robot = estimator.Process(input);
+    result.estimator_seconds += SecondsSince(process_start);
+    frame_poses.Append({input.stamp_ns, ToPoseRecord(T_world_robot_true), ToPoseRecord(input.T_odom_robot),
+                        ToPoseRecord(T_world_robot)});
+    last_stamp_ns = input.stamp_ns;
+    if (on_progress && input.stamp_ns % 1000000000 == 0) on_progress(input.stamp_ns * 1e-9 / track.duration_s());
+  };
+  const uint64_t frames = source.ForEachFrame(process);
+  if (frames < static_cast<uint64_t>(options.zeroing_frames)) {
+    throw std::runtime_error("dataset '" + source.dataset_path() + "' has " + std::to_string(frames) +
+                             " frames; a replay needs at least " + std::to_string(options.zeroing_frames));
+  }
+  ReviseWithOptimisedTrajectory(estimator, frame_poses, result.estimator_seconds);
+  if (result.estimator_seconds > 0) result.estimator_frames_per_s = static_cast<double>(frames) / result.estimator_seconds;
+
+  RunResult& run = result.run;
+  run.loop_closures = ScoreLoopClosures(estimator.AcceptedLoopClosures(), estimator.RejectedLoopClosures(), frame_poses);
+  run.per_loop = ScoreLoops(frame_poses, LoopEnds(track, StampSeconds(last_stamp_ns)));
+  run.tip_error = TipErrorStatistics(source.tip_errors_m());
+  const std::vector<Eigen::Vector3d> map = estimator.Map();
+  run.map_points = map.size();
+  DescribeRun(source.dataset_path(), source.dataset_sha256(), source.header(), options, mask, estimator, run);
+  run.frames = static_cast<int64_t>(frames);
+  run.ape = ScoreApe(frame_poses);
+  run.rpe = ScoreRpe(frame_poses);
+  run.estimator_statistics = estimator.Statistics();
+  run.sensor_faults = source.FaultReport();
+
+  WriteRunOutputs(output_dir, frame_poses, map, run);
+  if (on_progress) on_progress(1.0);
+  return result;
 }
 
 }  // namespace
@@ -71,48 +174,22 @@ ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& opt
   if (!options.IsValid(&why)) throw std::invalid_argument("replay: " + why);
   const WhiskerMask mask = ParseWhiskerConfiguration(options.configuration);
   std::unique_ptr<Estimator> estimator = MakeEstimator(options.estimator, options.map_voxel_size_m, options.estimator_parameters);
-  const DatasetReader reader(dataset_path);
-  const DatasetHeader& header = reader.header();
+  RecordingSource source(dataset_path, mask, options);
   MakeDirectories(output_dir);
-  SensorFrontEnd front_end(header, mask, options);
-  const Track track = MakeTrack(TrackOptionsOfDataset(header));
+  return Replay(source, options, mask, *estimator, output_dir, on_progress);
+}
 
-  FrameSpool frame_poses("frame poses");
-  int64_t last_stamp_ns = 0;
-  ReplayResult result;
-  const auto process = [&](const SimFrame& frame, const EstimatorFrame& input) {
-    const auto process_start = std::chrono::steady_clock::now();
-    const Eigen::Isometry3d T_world_robot = estimator->Process(input);
-    result.estimator_seconds += SecondsSince(process_start);
-    frame_poses.Append({frame.stamp_ns, ToPoseRecord(frame.T_world_robot), ToPoseRecord(frame.T_odom_robot),
-                        ToPoseRecord(T_world_robot)});
-    last_stamp_ns = frame.stamp_ns;
-    if (on_progress && frame.stamp_ns % 1000000000 == 0) on_progress(frame.stamp_ns * 1e-9 / track.duration_s());
-  };
-  const uint64_t frames = reader.ForEachFrame([&](const SimFrame& recorded) { front_end.Add(recorded, process); });
-  if (frames < static_cast<uint64_t>(options.zeroing_frames)) {
-    throw std::runtime_error("dataset '" + dataset_path + "' has " + std::to_string(frames) +
-                             " frames; a replay needs at least " + std::to_string(options.zeroing_frames));
-  }
-  ReviseWithOptimisedTrajectory(*estimator, frame_poses, result.estimator_seconds);
-  if (result.estimator_seconds > 0) result.estimator_frames_per_s = static_cast<double>(frames) / result.estimator_seconds;
-
-  RunResult& run = result.run;
-  run.loop_closures = ScoreLoopClosures(estimator->AcceptedLoopClosures(), estimator->RejectedLoopClosures(), frame_poses);
-  run.per_loop = ScoreLoops(frame_poses, LoopEnds(track, StampSeconds(last_stamp_ns)));
-  run.tip_error = TipErrorStatistics(front_end.tip_errors_m());
-  const std::vector<Eigen::Vector3d> map = estimator->Map();
-  run.map_points = map.size();
-  DescribeRun(dataset_path, header, options, mask, *estimator, run);
-  run.frames = static_cast<int64_t>(frames);
-  run.ape = ScoreApe(frame_poses);
-  run.rpe = ScoreRpe(frame_poses);
-  run.estimator_statistics = estimator->Statistics();
-  run.sensor_faults = front_end.FaultReport();
-
-  WriteRunOutputs(output_dir, frame_poses, map, run);
-  if (on_progress) on_progress(1.0);
-  return result;
+ReplayResult RunReplay(const DecodedRecording& decoded, const ReplayOptions& options, const std::string& output_dir,
+                       const std::function<void(double)>& on_progress) {
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("replay: " + why);
+  const WhiskerMask mask = ParseWhiskerConfiguration(options.configuration);
+  why = WhyNotReplayable(decoded, options, mask);
+  if (!why.empty()) throw std::invalid_argument("replay of decoded '" + decoded.dataset_path + "': " + why);
+  std::unique_ptr<Estimator> estimator = MakeEstimator(options.estimator, options.map_voxel_size_m, options.estimator_parameters);
+  DecodedSource source(decoded, mask);
+  MakeDirectories(output_dir);
+  return Replay(source, options, mask, *estimator, output_dir, on_progress);
 }
 
 }  // namespace wb

@@ -11,6 +11,7 @@
 
 // The harness's parts, which the studies use beside RunReplay.
 #include "replay/dataset_parameters.h"
+#include "replay/decoded_recording.h"
 #include "replay/replay_options.h"
 #include "replay/run_result.h"
 #include "replay/sensor_front_end.h"
@@ -31,6 +32,13 @@ struct ReplayResult {
 // std::invalid_argument with a clear message for a bad dataset,
 // configuration, estimator or output folder.
 ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& options, const std::string& output_dir,
+                       const std::function<void(double)>& on_progress = {});
+
+// The same replay of a recording decoded once for several (DecodeRecording):
+// the same result.json and outputs as the file's. Throws
+// std::invalid_argument when `decoded` lacks an enabled unit or was decoded
+// with other front-end options.
+ReplayResult RunReplay(const DecodedRecording& decoded, const ReplayOptions& options, const std::string& output_dir,
                        const std::function<void(double)>& on_progress = {});
 
 }  // namespace wb

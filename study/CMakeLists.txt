@@ -8,20 +8,25 @@ configure_file(thesis_reference.cc.in ${CMAKE_CURRENT_BINARY_DIR}/thesis_referen
 add_library(wb_study
   calibration_report.cc
   calibration_study.cc
+  cell_cache.cc
   dataset_cache.cc
   dataset_key.cc
+  decoded_recordings.cc
   place_calibration.cc
   place_calibration_outputs.cc
   ranking.cc
   report_format.cc
   run_summary.cc
+  seed_list.cc
   study_options.cc
   study_pictures.cc
   study_plan.cc
   study_record.cc
   study_report.cc
+  study_merge.cc
   study_result.cc
   study_runner.cc
+  study_shard.cc
   ${CMAKE_CURRENT_BINARY_DIR}/thesis_reference.cc
 )
 target_link_libraries(wb_study PUBLIC wb_replay wb_simulator wb_io wb_golden nlohmann_json::nlohmann_json)

@@ -1,8 +1,10 @@
 #include "study/study_options.h"
 
+#include <set>
 #include <stdexcept>
 
 #include "common/fields.h"
+#include "common/option_rules.h"
 #include "study/option_rules.h"
 
 namespace wb {
@@ -25,11 +27,23 @@ std::string StudyPhaseName(StudyPhase phase) {
   throw std::logic_error("unknown study phase");
 }
 
+namespace {
+
+// Two cells of the same seed would replay into the same folder.
+bool SeedsEachOnce(const std::vector<uint64_t>& seeds, std::string* why) {
+  std::set<uint64_t> seen;
+  for (uint64_t seed : seeds) {
+    if (!Require(seen.insert(seed).second, "seeds list " + std::to_string(seed) + " twice", why)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 bool StudyOptions::IsValid(std::string* why) const {
   return Require(loops == 0 || (loops >= 1 && loops <= 20),
                  "loops must be 0 (the phase's default) or 1..20, got " + std::to_string(loops), why) &&
-         Require(seeds == 0 || (seeds >= 1 && seeds <= 100),
-                 "seeds must be 0 (the phase's default) or 1..100, got " + std::to_string(seeds), why) &&
+         SeedsEachOnce(seeds, why) && RequirePart(shard, "shard: ", why) &&
          Require(jobs >= 1, "jobs must be at least 1, got " + std::to_string(jobs), why) &&
          Require(!output_dir.empty(), "output_dir must name a folder, got an empty name", why) &&
          Require(!estimators.empty(), "estimators must name at least one estimator, got none", why) &&

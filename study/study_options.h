@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "replay/replay_run.h"
+#include "study/study_shard.h"
 
 namespace wb {
 
@@ -20,15 +21,23 @@ std::string StudyPhaseName(StudyPhase phase);
 
 struct StudyOptions {
   StudyPhase phase = StudyPhase::kPhase1;  // the thesis's first phase (section 3.4)
-  uint64_t seed = 1;  // dataset seed of the first (phase 2: S, S+1, ...)
+  uint64_t seed = 1;  // dataset seed of the first (phase 2: S, S+1, ...) where `seeds` is empty
+  // The dataset seeds (seed_list.h parses "100-119"); empty: the phase's
+  // default, 5 from `seed` in phase 2 (thesis 3.4), else `seed` alone.
+  std::vector<uint64_t> seeds;
   // Empty: the phase's defaults (see PlanStudy).
   std::vector<std::string> tracks;
   std::vector<std::string> configurations;
   // Odometry, the thesis's SLAM and ours (core ranks the configurations where it runs, PlanStudy).
   std::vector<std::string> estimators = {"odometry", "thesis", "core"};
   int loops = 0;  // 0: 3 in phases 1 and 2, 5 in the final test (thesis 3.4, 4.2)
-  int seeds = 0;  // 0: 5 in phase 2 (thesis 3.4), 1 otherwise
   int jobs = 1;   // replays in parallel; results do not depend on it
+  // This process's part of the cells (--shard K/N; study_shard.h); the whole study by default.
+  StudyShard shard;
+  // Each recording through the sensor front end once for all its cells
+  // (study/decoded_recordings.h); false replays every cell from the file, the
+  // same bytes more slowly (kept to test that they are the same).
+  bool decode_once = true;
   std::string output_dir = "study";  // <output_dir>/<phase>/, beside datasets/
   // A snapshot and a chart of the error per loop per track, in the report.
   bool render = true;

@@ -156,8 +156,11 @@ StudyPlan PlanStudy(const StudyOptions& options) {
   PlanConfigurations(options, &plan);
   PlanEstimators(options, &plan);
   plan.loops = options.loops != 0 ? options.loops : (options.phase == StudyPhase::kFinal ? 5 : 3);
-  const int seeds = options.seeds != 0 ? options.seeds : (options.phase == StudyPhase::kPhase2 ? 5 : 1);
-  for (int i = 0; i < seeds; ++i) plan.seeds.push_back(options.seed + static_cast<uint64_t>(i));
+  plan.seeds = options.seeds;
+  if (plan.seeds.empty()) {
+    const int default_seeds = options.phase == StudyPhase::kPhase2 ? 5 : 1;
+    for (int i = 0; i < default_seeds; ++i) plan.seeds.push_back(options.seed + static_cast<uint64_t>(i));
+  }
   for (const std::string& t : plan.tracks) {
     for (uint64_t s : plan.seeds) plan.datasets.push_back(StudyDataset(plan, t, s, ""));
   }

@@ -1,8 +1,8 @@
 #include "study/study_runner.h"
 
-#include <fstream>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <vector>
 
@@ -11,6 +11,8 @@
 #include "common/file_util.h"
 #include "common/parallel_for.h"
 #include "replay/replay_run.h"
+#include "study/cell_cache.h"
+#include "study/decoded_recordings.h"
 #include "study/ranking.h"
 #include "study/study_pictures.h"
 #include "study/study_record.h"
@@ -20,88 +22,117 @@ namespace wb {
 
 namespace {
 
-// What makes a replay's result reusable: the same recording, replay options
-// and build of the program (any rebuild replays again).
-nlohmann::json CellKey(const ReplayOptions& replay, const std::string& dataset_sha256) {
-  nlohmann::json faults = nlohmann::json::array();
-  for (const SensorFault& f : replay.faults.faults) {
-    faults.push_back({SensorFaultKindName(f.kind), f.target, f.start_s, f.drift_per_s});
-  }
-  return {{"dataset_sha256", dataset_sha256},
-          {"configuration", replay.configuration},
-          {"estimator", replay.estimator},
-          {"estimator_overrides", replay.estimator_parameters},
-          {"map_voxel_size_m", replay.map_voxel_size_m},
-          {"zeroing_frames", replay.zeroing_frames},
-          {"contact_threshold_sigmas", replay.inverse.contact_threshold_sigmas},
-          {"faults", faults},
-          {"dropped_frame_fraction", replay.faults.dropped_frame_fraction},
-          {"fault_seed", replay.faults.seed},
-          {"detect_faults", replay.detect_faults},
-          {"build_id", ProgramBuildId()}};
+// The units the plan's configurations enable, together: what a shared
+// decoding of a recording decodes.
+WhiskerMask PlanUnits(const StudyPlan& plan) {
+  WhiskerMask units;
+  for (const std::string& c : plan.configurations) units |= ParseWhiskerConfiguration(c);
+  return units;
 }
 
-// The result.json of a completed replay with this key; cell.json is written
-// only after every output of the run, so a killed study replays that cell again.
-std::optional<nlohmann::json> CachedResult(const std::string& run_dir, const nlohmann::json& key) {
-  std::ifstream cell(run_dir + "/cell.json");
-  std::ifstream result(run_dir + "/result.json");
-  if (!cell || !result) return std::nullopt;
-  try {
-    if (nlohmann::json::parse(cell) != key) return std::nullopt;
-    return nlohmann::json::parse(result);
-  } catch (const nlohmann::json::exception&) {
-    return std::nullopt;
-  }
-}
+// One cell to replay, with what it needs.
+struct PendingCell {
+  size_t index = 0;  // into the study's cells
+  ReplayOptions replay;
+  DecodedRecordings::Key recording;
+  std::string run_dir;
+  nlohmann::json key;  // CellKey
+};
 
-// The replay options of one cell: the study's, with the cell's configuration,
-// estimator and injected faults.
-ReplayOptions CellReplayOptions(const StudyOptions& options, const StudyPlan& plan, const StudyCell& cell) {
-  ReplayOptions replay = options.replay;
-  replay.configuration = cell.configuration;
-  replay.estimator = cell.estimator;
-  if (cell.estimator == "odometry") replay.estimator_parameters = nlohmann::json::object();
-  replay.faults = plan.fault_cases[cell.fault_case].replay_faults;
-  return replay;
-}
-
-// Replays every cell in parallel; each record lands in its cell's slot.
+// Replays the cells [first, last) in parallel; each record lands in its cell's
+// slot. Cells with a complete result of this build in their folder are reused.
 std::vector<StudyRunRecord> ReplayCells(const StudyOptions& options, const StudyPlan& plan,
+                                        const std::pair<size_t, size_t>& range,
                                         const std::map<DatasetKey, std::string>& dataset_paths,
                                         const std::map<DatasetKey, std::string>& dataset_sha256,
                                         const std::function<void(int, int, int)>& on_progress) {
   const std::string phase_dir = options.output_dir + "/" + StudyPhaseName(plan.phase);
   const std::vector<StudyCell> cells = StudyCells(plan);
+  const int total = static_cast<int>(range.second - range.first);
   std::vector<StudyRunRecord> results(cells.size());
-  std::mutex mutex;
+  std::vector<PendingCell> pending;
+  std::map<DecodedRecordings::Key, int> uses;
   int done = 0, reused = 0;
-  internal::ParallelFor(cells.size(), options.jobs, [&](size_t i) {
-    const StudyCell& cell = cells[i];
-    const ReplayOptions replay = CellReplayOptions(options, plan, cell);
-    const DatasetKey key = CellDataset(plan, cell);
-    const std::string run_dir = phase_dir + "/" + RunFolder(cell);
-    const nlohmann::json cell_key = CellKey(replay, dataset_sha256.at(key));
-    bool cached = false;
+  for (size_t i = range.first; i < range.second; ++i) {
+    PendingCell p{i, CellReplayOptions(options, plan, cells[i]), {CellDataset(plan, cells[i]), cells[i].fault_case},
+                  phase_dir + "/" + RunFolder(cells[i]), {}};
+    p.key = CellKey(p.replay, dataset_sha256.at(p.recording.first));
     const std::optional<nlohmann::json> previous =
-        options.reuse_results ? CachedResult(run_dir, cell_key) : std::nullopt;
+        options.reuse_results ? CachedResult(p.run_dir, p.key) : std::nullopt;
     if (previous) {
-      results[i] = StudyRunRecordOfResult(cell, plan.loops, *previous);
-      cached = true;
-    } else {
-      const ReplayResult result = RunReplay(dataset_paths.at(key), replay, run_dir);
-      results[i] = StudyRunRecordOfResult(cell, plan.loops, ToJson(result.run));
-      WriteFileAtomically(run_dir + "/cell.json", cell_key.dump(2) + "\n");
+      results[i] = StudyRunRecordOfResult(cells[i], plan.loops, *previous);
+      ++done;
+      ++reused;
+      continue;
     }
+    ++uses[p.recording];
+    pending.push_back(std::move(p));
+  }
+  if (on_progress && reused > 0) on_progress(done, total, reused);
+  const WhiskerMask units = PlanUnits(plan);
+  DecodedRecordings decoded(uses, [&](const DecodedRecordings::Key& key) {
+    const ReplayOptions front_end = CellReplayOptions(options, plan, {"", 0, "", "", key.second, ""});
+    return DecodeRecording(dataset_paths.at(key.first), dataset_sha256.at(key.first), units, front_end);
+  });
+  std::mutex mutex;
+  internal::ParallelFor(pending.size(), options.jobs, [&](size_t j) {
+    const PendingCell& p = pending[j];
+    const ReplayResult result = options.decode_once
+                                    ? RunReplay(*decoded.Acquire(p.recording), p.replay, p.run_dir)
+                                    : RunReplay(dataset_paths.at(p.recording.first), p.replay, p.run_dir);
+    if (options.decode_once) decoded.Release(p.recording);
+    results[p.index] = StudyRunRecordOfResult(cells[p.index], plan.loops, ToJson(result.run));
+    WriteFileAtomically(p.run_dir + "/cell.json", p.key.dump(2) + "\n");
     std::lock_guard<std::mutex> lock(mutex);
     ++done;
-    reused += cached;
-    if (on_progress) on_progress(done, static_cast<int>(cells.size()), reused);
+    if (on_progress) on_progress(done, total, reused);
   });
-  return results;
+  return std::vector<StudyRunRecord>(results.begin() + static_cast<std::ptrdiff_t>(range.first),
+                                     results.begin() + static_cast<std::ptrdiff_t>(range.second));
+}
+
+// What shard K of N did, for merge (study_merge.h).
+void WriteShardManifest(const StudyOptions& options, const StudyPlan& plan, const std::pair<size_t, size_t>& range,
+                        const StudyResult& result, const std::string& phase_dir) {
+  nlohmann::json datasets = nlohmann::json::object();
+  for (const auto& [key, sha256] : result.dataset_sha256) datasets[DatasetFileName(key)] = sha256;
+  nlohmann::json runs = nlohmann::json::array();
+  for (const StudyRunRecord& run : result.runs) runs.push_back(run.run_dir);
+  const nlohmann::json manifest = {{"shard", options.shard.index},      {"of", options.shard.count},
+                                   {"first_cell", range.first},         {"cells", range.second - range.first},
+                                   {"plan", StudyPlanInputs(options, plan)}, {"datasets", datasets},
+                                   {"runs", runs},                     {"build_id", ProgramBuildId()}};
+  MakeDirectories(phase_dir + "/shards");
+  WriteFileAtomically(phase_dir + "/" + ShardManifestPath(options.shard), manifest.dump(2) + "\n");
+}
+
+// The datasets the cells [first, last) replay, in the plan's order.
+std::vector<DatasetKey> CellDatasets(const StudyPlan& plan, const std::pair<size_t, size_t>& range) {
+  const std::vector<StudyCell> cells = StudyCells(plan);
+  std::set<DatasetKey> used;
+  for (size_t i = range.first; i < range.second; ++i) used.insert(CellDataset(plan, cells[i]));
+  std::vector<DatasetKey> keys;
+  for (const DatasetKey& key : plan.datasets) {
+    if (used.count(key)) keys.push_back(key);
+  }
+  return keys;
 }
 
 }  // namespace
+
+std::vector<DatasetKey> ShardDatasets(const StudyPlan& plan, const StudyShard& shard) {
+  return CellDatasets(plan, ShardCellRange(StudyCells(plan).size(), shard));
+}
+
+void WriteStudyOutputs(const StudyOptions& options, const StudyPlan& plan, StudyResult& result) {
+  const std::string phase_dir = options.output_dir + "/" + StudyPhaseName(plan.phase);
+  if (plan.phase == StudyPhase::kPhase1 || plan.phase == StudyPhase::kPhase2) {
+    result.ranking = RankConfigurations(plan, result.runs, plan.ranking_estimator, RankingKey::kDifference);
+  }
+  WriteFileAtomically(phase_dir + "/study.json", StudyJson(options, plan, result).dump(2) + "\n");
+  if (options.render) RenderPictures(plan, result, phase_dir);
+  WriteFileAtomically(phase_dir + "/report.md", ReportMarkdown(plan, result, options.render));
+}
 
 StudyResult RunStudy(const StudyOptions& options, const StudyPlan& plan,
                      const std::map<DatasetKey, std::string>& dataset_paths,
@@ -109,22 +140,22 @@ StudyResult RunStudy(const StudyOptions& options, const StudyPlan& plan,
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("study: " + why);
   const std::string phase_dir = options.output_dir + "/" + StudyPhaseName(plan.phase);
-  for (const DatasetKey& key : plan.datasets) {
-    if (!dataset_paths.count(key)) throw std::invalid_argument("no dataset recorded for " + DatasetFileName(key));
-  }
+  const std::pair<size_t, size_t> range = ShardCellRange(StudyCells(plan).size(), options.shard);
   StudyResult result;
-  for (const DatasetKey& key : plan.datasets) result.dataset_sha256[key] = Sha256OfFile(dataset_paths.at(key));
+  for (const DatasetKey& key : CellDatasets(plan, range)) {
+    if (!dataset_paths.count(key)) throw std::invalid_argument("no dataset recorded for " + DatasetFileName(key));
+    result.dataset_sha256[key] = Sha256OfFile(dataset_paths.at(key));
+  }
   MakeDirectories(phase_dir + "/runs");
   for (const std::string& t : plan.tracks) MakeDirectories(phase_dir + "/runs/" + t);
 
   // Results land in their cell's slot, so study.json is the same whatever the number of jobs.
-  result.runs = ReplayCells(options, plan, dataset_paths, result.dataset_sha256, on_progress);
-  if (plan.phase == StudyPhase::kPhase1 || plan.phase == StudyPhase::kPhase2) {
-    result.ranking = RankConfigurations(plan, result.runs, plan.ranking_estimator, RankingKey::kDifference);
+  result.runs = ReplayCells(options, plan, range, dataset_paths, result.dataset_sha256, on_progress);
+  if (options.shard.whole()) {
+    WriteStudyOutputs(options, plan, result);
+  } else {
+    WriteShardManifest(options, plan, range, result, phase_dir);
   }
-  WriteFileAtomically(phase_dir + "/study.json", StudyJson(options, plan, result).dump(2) + "\n");
-  if (options.render) RenderPictures(plan, result, phase_dir);
-  WriteFileAtomically(phase_dir + "/report.md", ReportMarkdown(plan, result, options.render));
   return result;
 }
 

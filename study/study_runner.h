@@ -12,6 +12,7 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "study/dataset_key.h"
 #include "study/study_options.h"
@@ -20,8 +21,11 @@
 
 namespace wb {
 
-// Replays every cell of the plan (the datasets must be recorded, one path per
-// key), writes study.json and report.md, and returns what they hold.
+// Replays every cell of the plan, or of its shard (StudyOptions::shard; the
+// datasets its cells replay must be recorded, one path per key), writes
+// study.json and report.md, and returns what they hold. A shard writes
+// shards/shard-K-of-N.json instead (study_merge.h joins the shards) and
+// returns its own runs, without a ranking.
 // A cell whose run folder holds a complete result of the same recording,
 // options and program build is reused, so a killed study continues where it
 // stopped. on_progress(done, total, reused) is called after each cell, from
@@ -30,5 +34,12 @@ namespace wb {
 StudyResult RunStudy(const StudyOptions& options, const StudyPlan& plan,
                      const std::map<DatasetKey, std::string>& dataset_paths,
                      const std::function<void(int, int, int)>& on_progress = {});
+
+// The recordings a shard's cells replay, in the plan's order: the ones it must simulate.
+std::vector<DatasetKey> ShardDatasets(const StudyPlan& plan, const StudyShard& shard);
+
+// study.json, the pictures and report.md of a whole study in
+// <output_dir>/<phase>/, with the ranking of phases 1 and 2 filled in.
+void WriteStudyOutputs(const StudyOptions& options, const StudyPlan& plan, StudyResult& result);
 
 }  // namespace wb

@@ -3,11 +3,14 @@ wb_add_test_program(study_tests
     calibration_study_test.cc
     dataset_cache_test.cc
     dataset_key_test.cc
+    decoded_recordings_test.cc
     place_calibration_test.cc
     ranking_test.cc
     report_format_test.cc
     run_summary_test.cc
+    seed_list_test.cc
     study_options_test.cc
     study_plan_test.cc
     study_record_test.cc
+    study_shard_test.cc
   LIBS wb_study)

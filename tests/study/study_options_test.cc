@@ -33,10 +33,18 @@ TEST(StudyOptions, LoopsAreThePhasesDefaultOrOneToTwenty) {
   EXPECT_EQ(WhyNotValid(options), "loops must be 0 (the phase's default) or 1..20, got 21");
 }
 
-TEST(StudyOptions, SeedsAreThePhasesDefaultOrOneToAHundred) {
+TEST(StudyOptions, NoSeedIsListedTwice) {
   StudyOptions options;
-  options.seeds = -1;
-  EXPECT_EQ(WhyNotValid(options), "seeds must be 0 (the phase's default) or 1..100, got -1");
+  options.seeds = {100, 101, 100};
+  EXPECT_EQ(WhyNotValid(options), "seeds list 100 twice");
+}
+
+TEST(StudyOptions, TheShardIsOneOfTheShards) {
+  StudyOptions options;
+  options.shard = {5, 4};
+  EXPECT_EQ(WhyNotValid(options), "shard: index must be 1..4, got 5");
+  options.shard = {1, 0};
+  EXPECT_EQ(WhyNotValid(options), "shard: count must be at least 1, got 0");
 }
 
 TEST(StudyOptions, AtLeastOneJobRuns) {

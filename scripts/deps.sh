@@ -6,9 +6,10 @@ packages=(build-essential cmake pkg-config libbullet-dev libeigen3-dev libcli11-
           libssl-dev zlib1g-dev libgtest-dev libbenchmark-dev
           libpcl-dev libceres-dev libosmesa6-dev libpng-dev)
 # --tests: also what the test suite's independent checks use (npm MCAP/CDR
-# readers on Node.js, numpy for the metrics cross-check).
+# readers on Node.js, numpy for the metrics cross-check) and the engines the
+# distributed tests shard a study on (GNU parallel; Slurm with munge).
 if [[ "${1:-}" == "--tests" ]]; then
-  packages+=(python3-numpy)
+  packages+=(python3-numpy parallel slurmctld slurmd slurm-client munge)
   command -v node >/dev/null 2>&1 || packages+=(nodejs npm)
 fi
 missing=()

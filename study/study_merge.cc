@@ -63,7 +63,7 @@ std::string Name(const StudyShard& shard) {
 
 // The N shards of one study, each once, in order.
 std::vector<Shard> OneStudy(std::vector<Shard> found) {
-  const Shard& first = found.front();
+  const Shard first = found.front();  // a copy: the shards move into their slots
   std::vector<std::optional<Shard>> by_index(static_cast<size_t>(first.shard.count));
   for (Shard& s : found) {
     if (s.shard.count != first.shard.count || s.manifest["plan"] != first.manifest["plan"] ||

@@ -44,6 +44,22 @@ set_tests_properties(cli.replay_rejects_parameters_the_estimator_does_not_have P
 add_test(NAME cli.study_results_do_not_depend_on_jobs_or_on_cached_recordings
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study_is_independent_of_jobs.sh $<TARGET_FILE:whiskerbench> ${CMAKE_CURRENT_BINARY_DIR}/study_jobs)
 set_tests_properties(cli.study_results_do_not_depend_on_jobs_or_on_cached_recordings PROPERTIES LABELS integration)
+add_test(NAME cli.study_decoding_each_recording_once_gives_the_bytes_of_decoding_it_per_replay
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study_decode_once_equals_per_replay.sh $<TARGET_FILE:whiskerbench>
+                 ${CMAKE_CURRENT_BINARY_DIR}/decode_once)
+set_tests_properties(cli.study_decoding_each_recording_once_gives_the_bytes_of_decoding_it_per_replay
+                     PROPERTIES LABELS integration)
+add_test(NAME cli.study_rejects_a_shard_that_is_not_k_of_n
+         COMMAND ${expect_failure} "shard '5/4': expected K/N with 1 <= K <= N, e.g. 2/4"
+                 $<TARGET_FILE:whiskerbench> study --shard 5/4 -o ${CMAKE_CURRENT_BINARY_DIR}/never)
+add_test(NAME cli.study_rejects_seeds_that_are_not_a_range_or_list
+         COMMAND ${expect_failure} "seeds '119-100': '119-100' runs backwards"
+                 $<TARGET_FILE:whiskerbench> study --seeds 119-100 -o ${CMAKE_CURRENT_BINARY_DIR}/never)
+add_test(NAME cli.merge_rejects_a_folder_without_shards
+         COMMAND ${expect_failure} "holds no shard of a study"
+                 $<TARGET_FILE:whiskerbench> merge ${CMAKE_CURRENT_BINARY_DIR}/never ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(cli.study_rejects_a_shard_that_is_not_k_of_n cli.study_rejects_seeds_that_are_not_a_range_or_list
+                     cli.merge_rejects_a_folder_without_shards PROPERTIES LABELS unit)
 add_test(NAME cli.study_rejects_an_unknown_track
          COMMAND ${expect_failure} "unknown study track 'zigzag'" $<TARGET_FILE:whiskerbench> study --tracks zigzag -o ${CMAKE_CURRENT_BINARY_DIR}/never)
 set_tests_properties(cli.study_rejects_an_unknown_track PROPERTIES LABELS unit)
@@ -67,7 +83,7 @@ add_test(NAME cli.replay_rejects_a_mast_fault_it_cannot_inject
 set_tests_properties(cli.calibrate_rejects_a_file_that_is_not_a_dataset cli.calibration_study_rejects_an_unknown_place
                      cli.simulate_rejects_a_unit_fault_as_a_mast_fault PROPERTIES LABELS unit)
 set_tests_properties(cli.replay_rejects_a_mast_fault_it_cannot_inject PROPERTIES FIXTURES_REQUIRED simulated_dataset LABELS unit)
-foreach(subcommand simulate tracks replay study render calibrate estimators)
+foreach(subcommand simulate tracks replay study merge render calibrate estimators)
   add_test(NAME cli.${subcommand}_has_help COMMAND $<TARGET_FILE:whiskerbench> ${subcommand} --help)
   set_tests_properties(cli.${subcommand}_has_help PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "Usage")
 endforeach()

@@ -25,6 +25,7 @@ struct SimulateArgs {
   SimulationOptions options;
   std::string output;
   std::string readout = "12bit";
+  std::string compression = "zstd";  // McapWriterOptions' default
   std::string place;
   std::string mast_faults;
   int random_mast_faults = 0;
@@ -56,7 +57,8 @@ void RunSimulate(SimulateArgs& args) {
   ValidateSimulationOptions(options);  // bad track, loops or rates fail before any work
 
   // An unwritable path fails here, before simulating.
-  DatasetWriter writer(args.output, MakeDatasetInfo(options, std::string("whiskerbench ") + WHISKERBENCH_VERSION));
+  DatasetWriter writer(args.output, MakeDatasetInfo(options, std::string("whiskerbench ") + WHISKERBENCH_VERSION),
+                       args.compression == "none" ? "" : args.compression);
 
   std::signal(SIGINT, OnInterrupt);
   std::signal(SIGTERM, OnInterrupt);
@@ -104,6 +106,11 @@ void AddSimulateCommand(CLI::App& app) {
                   "Layout of the random track (its elements and directions); independent of --seed")
       ->capture_default_str();
   cmd->add_option("-o,--output", args->output, "Dataset file to write (.mcap)")->required();
+  cmd->add_option("--compression", args->compression,
+                  "MCAP chunk compression: zstd (smallest), lz4 (fastest to read) or none; the recorded "
+                  "messages are the same")
+      ->check(CLI::IsMember({"none", "zstd", "lz4"}))
+      ->capture_default_str();
   cmd->add_option("--rate", args->options.sensor_rate_hz,
                   "Sensor frame rate in Hz (the real RM3 driver publishes at 20)")
       ->capture_default_str();

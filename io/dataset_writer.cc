@@ -188,7 +188,8 @@ ros::WhiskerTruth WhiskerTruthMessage(const SimFrame& frame, const ros::Time& st
 
 }  // namespace
 
-DatasetWriter::DatasetWriter(const std::string& final_path, const DatasetInfo& info)
+DatasetWriter::DatasetWriter(const std::string& final_path, const DatasetInfo& info,
+                             const std::string& compression)
     : final_path_(final_path),
       // The pid keeps concurrent runs writing the same dataset apart; only
       // the name differs between runs, never the content.
@@ -213,7 +214,10 @@ DatasetWriter::DatasetWriter(const std::string& final_path, const DatasetInfo& i
                              "'): " + std::strerror(errno));
   }
   try {
-    mcap_ = std::make_unique<McapWriter>(file_, McapWriterOptions{"ros2", info_.library});
+    McapWriterOptions options;
+    options.library = info_.library;
+    options.compression = compression;
+    mcap_ = std::make_unique<McapWriter>(file_, options);
     channels_.ground_truth_odom = AddTopic("/ground_truth/odom", ros::Odometry::kTypeName, "");
     channels_.odom = AddTopic("/odom", ros::Odometry::kTypeName, "");
     channels_.imu = AddTopic("/imu", ros::Imu::kTypeName, "");

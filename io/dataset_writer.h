@@ -45,8 +45,11 @@ class DatasetWriter {
   // Creates '<final_path>.partial-<pid>' and writes the header, schemas,
   // channels and the metadata record. Throws std::runtime_error
   // ("cannot create '<path>': <reason>") if the file cannot be created, or
-  // if 'info' is invalid.
-  DatasetWriter(const std::string& final_path, const DatasetInfo& info);
+  // if 'info' is invalid. 'compression' is the chunk compression of
+  // McapWriterOptions ("zstd", "lz4" or "" for none; the writer's default
+  // unless given): it changes the file's bytes, never what it holds.
+  DatasetWriter(const std::string& final_path, const DatasetInfo& info,
+                const std::string& compression = McapWriterOptions().compression);
   // Without a successful Close() the temporary file is removed and the final
   // path is left untouched.
   ~DatasetWriter();

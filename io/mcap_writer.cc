@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "common/fields.h"
+#include "io/internal/mcap_compression.h"
 #include "io/internal/mcap_format.h"
 
 namespace wb {
@@ -77,7 +78,10 @@ bool McapWriterOptions::IsValid(std::string* why) const {
                  "library must name the writing program and its version, e.g. "
                  "\"whiskerbench 0.1.0\", got \"\"",
                  why) &&
-         Require(chunk_size_bytes > 0, "chunk_size_bytes must be positive, got 0", why);
+         Require(chunk_size_bytes > 0, "chunk_size_bytes must be positive, got 0", why) &&
+         Require(internal::IsKnownMcapCompression(compression),
+                 "compression must be \"zstd\", \"lz4\" or \"\" (none), got \"" + compression + "\"",
+                 why);
 }
 
 McapWriter::McapWriter(std::ostream& out, McapWriterOptions options)
@@ -178,10 +182,14 @@ void McapWriter::Write(uint16_t channel_id, uint32_t sequence, uint64_t log_time
 void McapWriter::FlushChunk() {
   if (chunk_records_.empty()) return;
   const uint64_t chunk_start_offset = offset_;
+  // Size and CRC are of the uncompressed records [mcap-spec: Chunk (op=0x06)].
+  const std::string compressed = options_.compression.empty()
+                                     ? chunk_records_
+                                     : internal::CompressMcapChunk(options_.compression, chunk_records_);
   FieldBuffer chunk;
   chunk.U64(chunk_start_time_ns_).U64(chunk_end_time_ns_).U64(chunk_records_.size());
-  chunk.U32(Crc32(0, chunk_records_)).String("");  // compression "" = none
-  chunk.U64(chunk_records_.size()).Raw(chunk_records_);
+  chunk.U32(Crc32(0, chunk_records_)).String(options_.compression);
+  chunk.U64(compressed.size()).Raw(compressed);
   const std::string chunk_record = Record(McapOp::kChunk, chunk.str());
   Emit(chunk_record);
 
@@ -199,8 +207,8 @@ void McapWriter::FlushChunk() {
   FieldBuffer index;
   index.U64(chunk_start_time_ns_).U64(chunk_end_time_ns_).U64(chunk_start_offset);
   index.U64(chunk_record.size()).String(message_index_offsets.str());
-  index.U64(offset_ - message_index_start).String("");
-  index.U64(chunk_records_.size()).U64(chunk_records_.size());  // compressed = uncompressed size
+  index.U64(offset_ - message_index_start).String(options_.compression);
+  index.U64(compressed.size()).U64(chunk_records_.size());
   chunk_index_records_.push_back(Record(McapOp::kChunkIndex, index.str()));
 
   chunk_records_.clear();

@@ -1,11 +1,11 @@
 #pragma once
 
-// Indexed, chunked, uncompressed MCAP writer (chunks with message and chunk indexes,
-// [mcap-spec: Records, Summary Section]; the layout that Foxglove, rosbag2 and
-// @mcap/core read indexed):
+// Indexed, chunked MCAP writer, chunks zstd-, lz4- or not compressed (chunks with message
+// and chunk indexes, [mcap-spec: Records, Summary Section]; the layout that Foxglove, rosbag2
+// and @mcap/core read indexed):
 //
 //   Magic, Header{profile, library},
-//   { Chunk{Schema/Channel records before their first message, Message...},
+//   { Chunk{compressed: Schema/Channel records before their first message, Message...},
 //     MessageIndex per channel in the chunk } every ~chunk_size_bytes,
 //   Metadata records (between chunks), DataEnd{CRC of all bytes before it},
 //   summary: Schema..., Channel..., Statistics, ChunkIndex..., MetadataIndex...,
@@ -31,6 +31,10 @@ struct McapWriterOptions {
   // A chunk is closed once its records reach this many bytes (about 1 MiB, also the default of
   // [mcap-cpp: McapWriterOptions]). Must be > 0.
   uint64_t chunk_size_bytes = 1 << 20;
+  // Chunk compression, in MCAP's names: "zstd", "lz4" or "" (none). zstd by default, as
+  // [mcap-cpp: McapWriterOptions]: it shrinks a recording to about a quarter (docs/performance.md)
+  // and every MCAP reader decodes it. Levels are fixed, so same calls still give same bytes.
+  std::string compression = "zstd";
 
   bool IsValid(std::string* why) const;
 };

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <optional>
 
+#include "io/internal/mcap_compression.h"
 #include "io/internal/mcap_format.h"
 #include "io/internal/mcap_records.h"
 
@@ -194,42 +195,73 @@ class DataSectionScanner {
     chunk.length = kMcapRecordPrefixSize + record.length;
     chunk.start_time_ns = r.U64("chunk message_start_time");
     chunk.end_time_ns = r.U64("chunk message_end_time");
-    const uint64_t uncompressed_size = r.U64("chunk uncompressed_size");
+    chunk.uncompressed_size = r.U64("chunk uncompressed_size");
     const uint32_t uncompressed_crc = r.U32("chunk uncompressed_crc");
-    const std::string compression = r.String("chunk compression");
-    chunk.records_size = r.U64("chunk records length");
+    chunk.compression = r.String("chunk compression");
+    chunk.compressed_size = r.U64("chunk records length");
     const uint64_t records_offset = r.file_offset();
-    if (!compression.empty()) {
-      Fail(record.offset,
-           "chunk compression '" + compression + "' is not supported; expected \"\"");
-    }
-    if (chunk.records_size > r.remaining() || uncompressed_size != chunk.records_size) {
-      Fail(records_offset, "chunk records length " + std::to_string(chunk.records_size) +
-                               ", uncompressed_size " + std::to_string(uncompressed_size) +
+    if (chunk.compressed_size > r.remaining() ||
+        (chunk.compression.empty() && chunk.uncompressed_size != chunk.compressed_size)) {
+      Fail(records_offset, "chunk records length " + std::to_string(chunk.compressed_size) +
+                               ", uncompressed_size " + std::to_string(chunk.uncompressed_size) +
                                " and the " + std::to_string(r.remaining()) +
                                " bytes left in the record must agree");
     }
-    const uint8_t* records = r.current();
+    std::vector<uint8_t> decompressed;
+    const uint8_t* records =
+        chunk.compression.empty() ? r.current() : Decompress(chunk, r.current(), records_offset, decompressed);
     if (uncompressed_crc != 0) {
-      const uint32_t actual = Crc32(0, records, chunk.records_size);
+      const uint32_t actual = Crc32(0, records, chunk.uncompressed_size);
       if (actual != uncompressed_crc) {
-        Fail(records_offset, "chunk CRC " + Hex(actual) + " does not match the stored " +
-                                 Hex(uncompressed_crc));
+        Fail(records_offset, "chunk CRC " + Hex(actual) + (chunk.compression.empty() ? "" : " of the decompressed records") +
+                                 " does not match the stored " + Hex(uncompressed_crc));
       }
     }
     OpenChunk open{result_.chunks.size(), {}, {}};
-    OnChunkRecords(chunk, records, records_offset, open);
+    if (chunk.compression.empty()) {
+      OnChunkRecords(chunk, records, records_offset, open);
+    } else {
+      // Offsets inside count from the decompressed records: placed at the chunk instead.
+      try {
+        OnChunkRecords(chunk, records, 0, open);
+      } catch (const McapFormatError& e) {
+        Fail(chunk.offset, "in the " + chunk.compression + " chunk's decompressed records at byte " +
+                               std::to_string(e.offset()) + ": " + e.what_only());
+      }
+    }
     result_.chunks.push_back(chunk);
     open_chunk_ = std::move(open);
+  }
+
+  // The chunk's records decompressed into 'out'; its size is checked before allocating.
+  const uint8_t* Decompress(const Chunk& chunk, const uint8_t* data, uint64_t records_offset,
+                            std::vector<uint8_t>& out) const {
+    if (!IsKnownMcapCompression(chunk.compression)) {
+      Fail(chunk.offset, "chunk compression '" + chunk.compression +
+                             "' is not supported; expected \"\" (none), \"zstd\" or \"lz4\"");
+    }
+    if (chunk.uncompressed_size > max_record_bytes_) {
+      Fail(chunk.offset, "chunk uncompressed_size " + std::to_string(chunk.uncompressed_size) +
+                             " exceeds the limit of " + std::to_string(max_record_bytes_) +
+                             " bytes (corrupt size field?)");
+    }
+    std::string why;
+    if (!DecompressMcapChunk(chunk.compression, data, chunk.compressed_size, chunk.uncompressed_size, &out,
+                             &why)) {
+      Fail(records_offset, "the " + std::to_string(chunk.compressed_size) + " bytes of " + chunk.compression +
+                               " chunk records do not decompress to the uncompressed_size of " +
+                               std::to_string(chunk.uncompressed_size) + " bytes: " + why);
+    }
+    return out.data();
   }
 
   // The Schema, Channel and Message records inside a chunk.
   void OnChunkRecords(const Chunk& chunk, const uint8_t* records, uint64_t records_offset,
                       OpenChunk& open) {
     uint64_t inner = 0;
-    while (inner < chunk.records_size) {
+    while (inner < chunk.uncompressed_size) {
       const uint64_t at = records_offset + inner;
-      FieldReader ip(path_, records + inner, chunk.records_size - inner, at);
+      FieldReader ip(path_, records + inner, chunk.uncompressed_size - inner, at);
       const uint8_t inner_op = ip.U8("chunk record opcode");
       const uint64_t inner_length = ip.U64("chunk record length");
       if (inner_length > ip.remaining()) {

@@ -20,7 +20,9 @@ namespace wb::internal {
 struct McapDataSection {
   struct Chunk {
     uint64_t offset = 0, length = 0;
-    uint64_t start_time_ns = 0, end_time_ns = 0, records_size = 0;
+    uint64_t start_time_ns = 0, end_time_ns = 0;
+    std::string compression;  // "", "zstd" or "lz4"
+    uint64_t compressed_size = 0, uncompressed_size = 0;  // of its records
     std::map<uint16_t, uint64_t> message_index_offsets;
     uint64_t message_index_length = 0;
   };

@@ -9,9 +9,14 @@
 
 namespace wb::internal {
 
+McapFormatError::McapFormatError(const std::string& path, uint64_t offset, const std::string& what)
+    : std::runtime_error("McapReader: '" + path + "' at byte offset " + std::to_string(offset) + ": " +
+                         what),
+      offset_(offset),
+      what_only_(what) {}
+
 void FailAt(const std::string& path, uint64_t offset, const std::string& what) {
-  throw std::runtime_error("McapReader: '" + path + "' at byte offset " + std::to_string(offset) +
-                           ": " + what);
+  throw McapFormatError(path, offset, what);
 }
 
 std::string Hex(uint64_t value) {

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <fstream>
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -15,7 +16,21 @@
 
 namespace wb::internal {
 
-// "McapReader: '<path>' at byte offset <offset>: <what>" (mcap_reader.h).
+// What FailAt throws: a std::runtime_error whose what() is
+// "McapReader: '<path>' at byte offset <offset>: <what>" (mcap_reader.h), with
+// its parts kept, so that an error inside decompressed chunk records can be
+// re-placed at the chunk's file offset.
+class McapFormatError : public std::runtime_error {
+ public:
+  McapFormatError(const std::string& path, uint64_t offset, const std::string& what);
+  uint64_t offset() const { return offset_; }
+  const std::string& what_only() const { return what_only_; }
+
+ private:
+  uint64_t offset_;
+  std::string what_only_;
+};
+
 [[noreturn]] void FailAt(const std::string& path, uint64_t offset, const std::string& what);
 
 std::string Hex(uint64_t value);
@@ -23,8 +38,9 @@ std::string Hex(uint64_t value);
 uint32_t Crc32(uint32_t crc, const uint8_t* data, size_t size);
 
 // Bounds-checked little-endian decoder over one record's content. Offsets in
-// errors are absolute file offsets (chunks are uncompressed, so a record
-// inside a chunk has an exact file offset too).
+// errors are absolute file offsets (in an uncompressed chunk a record has an
+// exact file offset too; in a compressed one, offsets count from the start of
+// its decompressed records).
 class FieldReader {
  public:
   FieldReader(const std::string& path, const uint8_t* data, uint64_t size, uint64_t file_offset)

@@ -43,8 +43,8 @@ McapChunkIndex ParseChunkIndex(FieldReader& r) {
 // Whether a chunk index describes 'chunk' and its message indexes exactly.
 bool Describes(const McapChunkIndex& c, const Chunk& chunk) {
   return c.chunk_length == chunk.length && c.message_start_time_ns == chunk.start_time_ns &&
-         c.message_end_time_ns == chunk.end_time_ns && c.compression.empty() &&
-         c.compressed_size == chunk.records_size && c.uncompressed_size == chunk.records_size &&
+         c.message_end_time_ns == chunk.end_time_ns && c.compression == chunk.compression &&
+         c.compressed_size == chunk.compressed_size && c.uncompressed_size == chunk.uncompressed_size &&
          c.message_index_length == chunk.message_index_length &&
          (c.message_index_offsets.empty() ||
           c.message_index_offsets == chunk.message_index_offsets);

@@ -7,8 +7,10 @@ add_test(NAME cli.fewer_than_one_loop_is_rejected
          COMMAND ${expect_failure} "loops must be at least 1" $<TARGET_FILE:whiskerbench> simulate --loops 0 -o ${CMAKE_CURRENT_BINARY_DIR}/never.mcap)
 add_test(NAME cli.unwritable_output_is_rejected
          COMMAND ${expect_failure} "cannot create '/nonexistent-dir/out.mcap" $<TARGET_FILE:whiskerbench> simulate --duration 1 -o /nonexistent-dir/out.mcap)
+add_test(NAME cli.unknown_compression_is_rejected
+         COMMAND ${expect_failure} "--compression: xz not in {none,zstd,lz4}" $<TARGET_FILE:whiskerbench> simulate --compression xz -o ${CMAKE_CURRENT_BINARY_DIR}/never.mcap)
 set_tests_properties(cli.unknown_track_is_rejected cli.fewer_than_one_loop_is_rejected cli.unwritable_output_is_rejected
-                     PROPERTIES LABELS unit)
+                     cli.unknown_compression_is_rejected PROPERTIES LABELS unit)
 
 set(simulated ${CMAKE_CURRENT_BINARY_DIR}/simulated_line.mcap)
 add_test(NAME cli.simulate_writes_a_dataset
@@ -18,7 +20,7 @@ get_filename_component(WB_NODE_TESTS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../node ABS
 find_program(NODE_EXECUTABLE node)
 if(NODE_EXECUTABLE AND EXISTS ${WB_NODE_TESTS_DIR}/node_modules)
   add_test(NAME cli.independent_reader_opens_a_simulated_dataset
-           COMMAND ${NODE_EXECUTABLE} ${WB_NODE_TESTS_DIR}/read_dataset.mjs ${simulated})
+           COMMAND ${NODE_EXECUTABLE} ${WB_NODE_TESTS_DIR}/read_dataset.mjs ${simulated} zstd)  # the default
   set_tests_properties(cli.independent_reader_opens_a_simulated_dataset PROPERTIES
                        FIXTURES_REQUIRED simulated_dataset LABELS integration)
 else()

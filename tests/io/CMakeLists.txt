@@ -1,5 +1,6 @@
 wb_add_test_program(io_tests
-  SOURCES cdr_test.cc dataset_reader_test.cc dataset_writer_test.cc mcap_options_test.cc mcap_writer_test.cc
+  SOURCES cdr_test.cc dataset_reader_test.cc dataset_writer_test.cc mcap_compression_test.cc mcap_options_test.cc
+          mcap_writer_test.cc
           pcd_test.cc trajectory_test.cc
   LIBS wb_io)
 
@@ -16,13 +17,20 @@ elseif(NOT EXISTS ${WB_NODE_TESTS_DIR}/node_modules)
   message(STATUS "io.independent_reader_opens_dataset skipped: ${WB_NODE_TESTS_DIR}/node_modules "
                  "missing (run: npm ci --prefix tests/node)")
 else()
-  set(fixture ${CMAKE_CURRENT_BINARY_DIR}/fixture_dataset.mcap)
-  add_test(NAME io.make_fixture_dataset COMMAND make_fixture_dataset ${fixture})
-  set_tests_properties(io.make_fixture_dataset PROPERTIES FIXTURES_SETUP io_fixture_dataset)
-  add_test(NAME io.independent_reader_opens_dataset
-           COMMAND ${NODE_EXECUTABLE} ${WB_NODE_TESTS_DIR}/read_dataset.mjs ${fixture})
-  set_tests_properties(io.independent_reader_opens_dataset PROPERTIES
-                       FIXTURES_REQUIRED io_fixture_dataset LABELS integration)
+  # One fixture per chunk compression [mcap-spec: Records, Chunk]; the zstd one keeps the old test names.
+  foreach(compression zstd lz4 none)
+    set(suffix "")
+    if(NOT compression STREQUAL "zstd")
+      set(suffix "_${compression}")
+    endif()
+    set(fixture ${CMAKE_CURRENT_BINARY_DIR}/fixture_dataset${suffix}.mcap)
+    add_test(NAME io.make_fixture_dataset${suffix} COMMAND make_fixture_dataset ${fixture} 300 ${compression})
+    set_tests_properties(io.make_fixture_dataset${suffix} PROPERTIES FIXTURES_SETUP io_fixture_dataset${suffix})
+    add_test(NAME io.independent_reader_opens_dataset${suffix}
+             COMMAND ${NODE_EXECUTABLE} ${WB_NODE_TESTS_DIR}/read_dataset.mjs ${fixture} ${compression})
+    set_tests_properties(io.independent_reader_opens_dataset${suffix} PROPERTIES
+                         FIXTURES_REQUIRED io_fixture_dataset${suffix} LABELS integration)
+  endforeach()
 endif()
 
 # Independent check of the map format: PCL's own PCD reader, in a program of

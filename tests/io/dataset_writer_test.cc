@@ -30,8 +30,9 @@ class DatasetWriterTest : public PerTestDirectoryTest {
  protected:
 
   // Writes 'frames' synthetic frames to 'path' and closes.
-  static void WriteDataset(const fs::path& path, int frames) {
-    DatasetWriter writer(path.string(), MakeSyntheticDatasetInfo());
+  static void WriteDataset(const fs::path& path, int frames,
+                           const std::string& compression = McapWriterOptions().compression) {
+    DatasetWriter writer(path.string(), MakeSyntheticDatasetInfo(), compression);
     for (int k = 0; k < frames; ++k) writer.Write(MakeSyntheticFrame(k));
     writer.Close();
   }
@@ -107,8 +108,32 @@ TEST_F(DatasetWriterTest, SameFramesGiveByteIdenticalFiles) {
   WriteDataset(dir_ / "one" / "run.mcap", 250);  // more than one chunk
   WriteDataset(dir_ / "two" / "run.mcap", 250);
   const std::string one = ReadFileBytes(dir_ / "one" / "run.mcap");
-  ASSERT_GT(one.size(), size_t{1} << 20);
+  ASSERT_GT(McapReader((dir_ / "one" / "run.mcap").string()).chunk_count(), 1u);
   EXPECT_TRUE(one == ReadFileBytes(dir_ / "two" / "run.mcap"));
+}
+
+TEST_F(DatasetWriterTest, CompressionChangesTheBytesNotTheMessages) {
+  std::map<std::string, std::vector<McapMessage>> messages;  // compression -> messages
+  std::map<std::string, uint64_t> size_bytes;
+  for (const std::string compression : {"", "zstd", "lz4"}) {
+    const fs::path path = dir_ / ("run_" + compression + ".mcap");
+    WriteDataset(path, 250, compression);
+    const McapReader reader(path.string());
+    for (const McapChunkIndex& index : reader.chunk_indexes()) EXPECT_EQ(index.compression, compression);
+    reader.ForEachMessage([&](const McapMessage& m) { messages[compression].push_back(m); });
+    size_bytes[compression] = fs::file_size(path);
+  }
+  ASSERT_EQ(messages[""].size(), messages["zstd"].size());
+  ASSERT_EQ(messages[""].size(), messages["lz4"].size());
+  for (size_t i = 0; i < messages[""].size(); ++i) {
+    EXPECT_TRUE(messages[""][i].data == messages["zstd"][i].data) << i;
+    EXPECT_TRUE(messages[""][i].data == messages["lz4"][i].data) << i;
+  }
+  EXPECT_LT(size_bytes["zstd"], size_bytes[""] / 2);
+  EXPECT_LT(size_bytes["lz4"], size_bytes[""]);
+  // The writer's default is zstd.
+  WriteDataset(dir_ / "default.mcap", 250);
+  EXPECT_TRUE(ReadFileBytes(dir_ / "default.mcap") == ReadFileBytes(dir_ / "run_zstd.mcap"));
 }
 
 TEST_F(DatasetWriterTest, HasTheDocumentedTopicsTypesAndCounts) {

@@ -66,6 +66,20 @@ TEST(McapWriterOptions, ChunkSizeMustBePositive) {
   EXPECT_EQ(why, "chunk_size_bytes must be positive, got 0");
 }
 
+TEST(McapWriterOptions, CompressionIsZstdByDefault) { EXPECT_EQ(McapWriterOptions().compression, "zstd"); }
+
+TEST(McapWriterOptions, CompressionMustBeAnMcapName) {
+  McapWriterOptions options = ValidWriterOptions();
+  std::string why;
+  for (const char* known : {"", "zstd", "lz4"}) {
+    options.compression = known;
+    EXPECT_TRUE(options.IsValid(&why)) << known << ": " << why;
+  }
+  options.compression = "gzip";
+  EXPECT_FALSE(options.IsValid(&why));
+  EXPECT_EQ(why, "compression must be \"zstd\", \"lz4\" or \"\" (none), got \"gzip\"");
+}
+
 TEST(McapWriterOptions, TheWriterRefusesInvalidOptionsBeforeWriting) {
   McapWriterOptions options = ValidWriterOptions();
   options.chunk_size_bytes = 0;

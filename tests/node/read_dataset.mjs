@@ -3,14 +3,18 @@
 // with replay/: opens the file with @mcap/core's indexed reader and its
 // stream reader (CRCs validated), decodes every message with
 // @foxglove/rosmsg2-serialization from the embedded ros2msg schemas and
-// checks values that docs/dataset.md promises. Exits non-zero on failure.
+// checks values that docs/dataset.md promises. Chunks may be zstd- or
+// lz4-compressed (decoded by @foxglove/wasm-zstd and @foxglove/wasm-lz4).
+// Exits non-zero on failure.
 //
-// Usage: node read_dataset.mjs <file.mcap>
+// Usage: node read_dataset.mjs <file.mcap> [expected chunk compression: none, zstd or lz4]
 
 import { McapIndexedReader, McapStreamReader } from "@mcap/core";
 import { parse } from "@foxglove/rosmsg";
 import { MessageReader } from "@foxglove/rosmsg2-serialization";
 import { open, readFile } from "node:fs/promises";
+import * as zstd from "@foxglove/wasm-zstd";
+import lz4 from "@foxglove/wasm-lz4";
 
 const kNumWhiskers = 64;
 const failures = [];
@@ -18,7 +22,14 @@ function check(condition, what) {
   if (!condition) failures.push(what);
 }
 
-async function main(path) {
+async function main(path, expectedCompression) {
+  // The wasm modules load asynchronously; decompress fails before they have.
+  await Promise.all([zstd.isLoaded, lz4.isLoaded]);
+  const decompressHandlers = {
+    zstd: (buffer, decompressedSize) => zstd.decompress(buffer, Number(decompressedSize)),
+    lz4: (buffer, decompressedSize) => lz4(buffer, Number(decompressedSize)),
+  };
+
   // --- Indexed reader: summary, chunk indexes, message indexes.
   const handle = await open(path, "r");
   const readable = {
@@ -30,9 +41,15 @@ async function main(path) {
       return buffer;
     },
   };
-  const indexed = await McapIndexedReader.Initialize({ readable });
+  const indexed = await McapIndexedReader.Initialize({ readable, decompressHandlers });
   check(indexed.header.profile === "ros2", `profile is '${indexed.header.profile}', expected 'ros2'`);
   check(indexed.chunkIndexes.length > 0, "no chunk indexes: file is not indexed");
+  if (expectedCompression !== undefined) {
+    const expected = expectedCompression === "none" ? "" : expectedCompression;
+    const other = indexed.chunkIndexes.find((chunk) => chunk.compression !== expected);
+    check(other === undefined,
+          `chunk at ${other?.chunkStartOffset}: compression '${other?.compression}', expected '${expected}'`);
+  }
   check(indexed.statistics !== undefined, "no Statistics record");
   check(indexed.dataSectionCrc !== undefined && indexed.dataSectionCrc !== 0, "DataEnd has no data section CRC");
 
@@ -68,7 +85,7 @@ async function main(path) {
   }
 
   // --- Stream reader: the same file front to back, chunk CRCs validated.
-  const stream = new McapStreamReader({ validateCrcs: true });
+  const stream = new McapStreamReader({ validateCrcs: true, decompressHandlers });
   stream.append(await readFile(path));
   const streamCounts = new Map();
   for (let record; (record = stream.nextRecord()); ) {
@@ -129,7 +146,8 @@ async function main(path) {
 
   await handle.close();
 
-  console.log(`${path}: library '${indexed.header.library}', ${indexed.chunkIndexes.length} chunks, ` +
+  const compressions = [...new Set(indexed.chunkIndexes.map((c) => c.compression || "none"))].join(", ");
+  console.log(`${path}: library '${indexed.header.library}', ${indexed.chunkIndexes.length} chunks (${compressions}), ` +
               `${indexed.statistics?.messageCount} messages`);
   for (const [topic, { channel, count }] of byTopic) {
     console.log(`  ${topic.padEnd(22)} ${indexed.schemasById.get(channel.schemaId).name.padEnd(36)} ${count}`);
@@ -138,11 +156,11 @@ async function main(path) {
 
 const path = process.argv[2];
 if (!path) {
-  console.error("usage: node read_dataset.mjs <file.mcap>");
+  console.error("usage: node read_dataset.mjs <file.mcap> [none|zstd|lz4]");
   process.exit(2);
 }
 try {
-  await main(path);
+  await main(path, process.argv[3]);
 } catch (error) {
   failures.push(`exception: ${error?.stack ?? error}`);
 }

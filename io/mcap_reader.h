@@ -1,10 +1,10 @@
 #pragma once
 
-// Validating reader for the MCAP files McapWriter produces (and other
-// uncompressed MCAP files): checks magic, record framing, Header/DataEnd/
-// Footer placement, chunk and data/summary CRCs, message indexes, chunk
-// indexes, statistics and summary offsets against what the data section
-// really holds [mcap-spec: File Structure, Records, Summary Section].
+// Validating reader for the MCAP files McapWriter produces (and other MCAP
+// files with uncompressed, zstd or lz4 chunks): checks magic, record framing,
+// Header/DataEnd/Footer placement, chunk and data/summary CRCs, message
+// indexes, chunk indexes, statistics and summary offsets against what the
+// data section really holds [mcap-spec: File Structure, Records, Summary Section].
 //
 // Every validation error is a std::runtime_error of the form
 //   "McapReader: '<file>' at byte offset <N>: <what was expected>".

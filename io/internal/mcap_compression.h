@@ -2,7 +2,7 @@
 
 // Chunk compression for McapWriter and McapReader: the MCAP names "zstd"
 // (Zstandard frame) and "lz4" (LZ4 frame format), "" for none
-// [mcap-spec: Records, Chunk; Supported Compression Formats].
+// [mcap-spec: Records, Chunk].
 
 #include <cstdint>
 #include <string>

@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    // 300 frames are about 1.5 MiB, so the file has more than one chunk.
+    // 300 frames are about 1.5 MiB of uncompressed records, so the file has more than one chunk.
     const int frames = argc >= 3 ? std::stoi(argv[2]) : 300;
     const std::string compression = argc == 4 ? argv[3] : "zstd";
     wb::DatasetWriter writer(argv[1], wb::testing::MakeSyntheticDatasetInfo(),

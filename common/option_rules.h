@@ -6,9 +6,11 @@
 // every one. The text is made only when a rule fails, because some options are
 // checked on every control step or alignment.
 
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "common/fields.h"
 
@@ -31,6 +33,12 @@ inline bool RequireNotNegative(double value, const char* name, std::string* why)
   return value >= 0.0 || Require(false, std::string(name) + " must not be negative, got " + NumberText(value), why);
 }
 
+// A count or a size in pixels: shown whole however large.
+template <typename Int, typename = std::enable_if_t<std::is_integral_v<Int>>>
+bool RequireNotNegative(Int value, const char* name, std::string* why) {
+  return value >= 0 || Require(false, std::string(name) + " must not be negative, got " + NumberText(value), why);
+}
+
 inline bool RequireAtLeast(int value, int minimum, const char* name, std::string* why) {
   return value >= minimum || Require(false, std::string(name) + " must be at least " + NumberText(minimum) +
                                                 ", got " + NumberText(value),
@@ -41,6 +49,17 @@ inline bool RequireAtLeast(int value, int minimum, const char* name, std::string
 inline bool RequireFraction(double value, const char* name, std::string* why) {
   return (value >= 0.0 && value <= 1.0) ||
          Require(false, std::string(name) + " must be between 0 and 1, got " + NumberText(value), why);
+}
+
+// lo <= value <= hi, where `interval` is the range as the message writes it
+// ("[1, 8192]", "(0, pi/2]"): a round bracket leaves that end out, so the
+// check and its text cannot disagree.
+template <typename T>
+bool RequireIn(T value, T lo, T hi, const char* interval, const char* name, std::string* why) {
+  const bool above_lo = interval[0] == '(' ? value > lo : value >= lo;
+  const bool below_hi = interval[std::strlen(interval) - 1] == ')' ? value < hi : value <= hi;
+  return (above_lo && below_hi) ||
+         Require(false, std::string(name) + " must be in " + interval + ", got " + NumberText(value), why);
 }
 
 // The rules of a part of a composed struct: false, with the part's broken rule

@@ -224,8 +224,7 @@ bool CurveChartOptions::IsValid(std::string* why) const {
     }
   }
   return internal::WidthIsValid("line_width_px", line_width_px, why) &&
-         Require(reference_line_width_px >= 1 && reference_line_width_px <= 16,
-                 "reference_line_width_px must be in [1, 16], got " + std::to_string(reference_line_width_px), why);
+         RequireIn(reference_line_width_px, 1, 16, "[1, 16]", "reference_line_width_px", why);
 }
 
 Eigen::Vector2d CurveChartView::ToPixel(double x, double y) const {

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "common/fields.h"
+#include "common/option_rules.h"
 
 namespace wb {
 namespace {
@@ -26,10 +27,8 @@ std::string SizeText(const Image& image) {
 }  // namespace
 
 bool ImageCompareOptions::IsValid(std::string* why) const {
-  return Require(channel_tolerance >= 0 && channel_tolerance <= 255,
-                 "channel_tolerance must be in [0, 255], got " + std::to_string(channel_tolerance), why) &&
-         Require(max_differing_pixels >= 0,
-                 "max_differing_pixels must not be negative, got " + std::to_string(max_differing_pixels), why);
+  return RequireIn(channel_tolerance, 0, 255, "[0, 255]", "channel_tolerance", why) &&
+         RequireNotNegative(max_differing_pixels, "max_differing_pixels", why);
 }
 
 ImageCompareResult CompareImages(const Image& expected, const Image& actual,

@@ -10,8 +10,7 @@ namespace wb {
 
 bool WorldOptions::IsValid(std::string* why) const {
   return RequirePositive(dt_s, "dt_s", why) &&
-         Require(solver_iterations >= 1,
-                 "solver_iterations must be at least 1, got " + std::to_string(solver_iterations), why) &&
+         RequireAtLeast(solver_iterations, 1, "solver_iterations", why) &&
          RequireNotNegative(gravity_mps2, "gravity_mps2", why) &&
          RequirePositive(max_linear_speed_mps, "max_linear_speed_mps", why) &&
          RequirePositive(max_angular_speed_radps, "max_angular_speed_radps", why);

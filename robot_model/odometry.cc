@@ -23,26 +23,13 @@ Eigen::Vector3d GaussianVector(RandomStream& rng, double sigma) {
 
 bool OdometryNoiseOptions::IsValid(std::string* why) const {
   return RequireNotNegative(encoder_noise_rpm, "encoder_noise_rpm", why) &&
-         Require(gyro_noise_density_radps_sqrt_hz >= 0.0,
-                 "gyro_noise_density_radps_sqrt_hz must not be negative, got " +
-                     NumberText(gyro_noise_density_radps_sqrt_hz),
-                 why) &&
-         Require(gyro_random_walk_radps2_sqrt_hz >= 0.0,
-                 "gyro_random_walk_radps2_sqrt_hz must not be negative, got " +
-                     NumberText(gyro_random_walk_radps2_sqrt_hz),
-                 why) &&
+         RequireNotNegative(gyro_noise_density_radps_sqrt_hz, "gyro_noise_density_radps_sqrt_hz", why) &&
+         RequireNotNegative(gyro_random_walk_radps2_sqrt_hz, "gyro_random_walk_radps2_sqrt_hz", why) &&
          RequireNotNegative(gyro_turn_on_bias_radps, "gyro_turn_on_bias_radps", why) &&
          // A scale of 1 - e must stay positive: an error of 1 or more turns the gyro off or around.
-         Require(gyro_scale_error >= 0.0 && gyro_scale_error < 1.0,
-                 "gyro_scale_error must be in [0, 1), got " + NumberText(gyro_scale_error), why) &&
-         Require(accel_noise_density_mps2_sqrt_hz >= 0.0,
-                 "accel_noise_density_mps2_sqrt_hz must not be negative, got " +
-                     NumberText(accel_noise_density_mps2_sqrt_hz),
-                 why) &&
-         Require(accel_random_walk_mps3_sqrt_hz >= 0.0,
-                 "accel_random_walk_mps3_sqrt_hz must not be negative, got " +
-                     NumberText(accel_random_walk_mps3_sqrt_hz),
-                 why) &&
+         RequireIn(gyro_scale_error, 0.0, 1.0, "[0, 1)", "gyro_scale_error", why) &&
+         RequireNotNegative(accel_noise_density_mps2_sqrt_hz, "accel_noise_density_mps2_sqrt_hz", why) &&
+         RequireNotNegative(accel_random_walk_mps3_sqrt_hz, "accel_random_walk_mps3_sqrt_hz", why) &&
          RequireNotNegative(accel_turn_on_bias_mps2, "accel_turn_on_bias_mps2", why);
 }
 

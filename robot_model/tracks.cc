@@ -180,14 +180,13 @@ bool TrackOptions::IsValid(std::string* why) const {
                                        std::isfinite(start->yaw_rad));
   return Require(std::find(names.begin(), names.end(), name) != names.end(),
                  "unknown track '" + name + "': expected one of " + list, why) &&
-         Require(loops >= 1, "loops must be at least 1, got " + std::to_string(loops), why) &&
+         RequireAtLeast(loops, 1, "loops", why) &&
          RequirePositive(speed_mps, "speed_mps", why) &&
          RequirePositive(spin_rate_radps, "spin_rate_radps", why) &&
          RequirePositive(accel_mps2, "accel_mps2", why) &&
          RequirePositive(spin_accel_radps2, "spin_accel_radps2", why) &&
          RequireNotNegative(settle_s, "settle_s", why) &&
-         Require(spin_warmup_turns >= 0,
-                 "spin_warmup_turns must not be negative, got " + std::to_string(spin_warmup_turns), why) &&
+         RequireNotNegative(spin_warmup_turns, "spin_warmup_turns", why) &&
          Require(finite_start, "start must be a finite pose", why);
 }
 

@@ -35,8 +35,7 @@ bool Rm3Options::IsValid(std::string* why) const {
          RequirePositive(screw_x_m, "screw_x_m", why) &&
          RequirePositive(screw_y_m, "screw_y_m", why) &&
          RequirePositive(screw_length_m, "screw_length_m", why) &&
-         Require(support_probes_per_screw >= 1,
-                 "support_probes_per_screw must be at least 1, got " + std::to_string(support_probes_per_screw), why) &&
+         RequireAtLeast(support_probes_per_screw, 1, "support_probes_per_screw", why) &&
          RequirePositive(support_stiffness_N_per_m, "support_stiffness_N_per_m", why) &&
          RequireNotNegative(support_damping_Ns_per_m, "support_damping_Ns_per_m", why) &&
          RequireNotNegative(support_ray_reach_m, "support_ray_reach_m", why) &&

@@ -18,8 +18,7 @@ bool MastOptions::IsValid(std::string* why) const {
          // The rest pose under gravity divides by it (EquilibriumRad).
          RequirePositive(stiffness_Nm_per_rad, "stiffness_Nm_per_rad", why) &&
          RequireNotNegative(damping_ratio, "damping_ratio", why) &&
-         Require(max_deflection_rad > 0.0 && max_deflection_rad <= 0.5 * M_PI,
-                 "max_deflection_rad must be in (0, pi/2], got " + NumberText(max_deflection_rad), why) &&
+         RequireIn(max_deflection_rad, 0.0, 0.5 * M_PI, "(0, pi/2]", "max_deflection_rad", why) &&
          RequireNotNegative(friction, "friction", why) &&
          RequireNotNegative(contact_distance_m, "contact_distance_m", why) &&
          RequireNotNegative(activation_margin_m, "activation_margin_m", why) &&

@@ -183,19 +183,13 @@ bool SensorFaultInjector::Apply(int64_t stamp_ns, std::array<std::array<int16_t,
 }
 
 bool SensorHealthOptions::IsValid(std::string* why) const {
-  return Require(zero_reads_to_fault >= 1,
-                 "zero_reads_to_fault must be at least 1, got " + std::to_string(zero_reads_to_fault), why) &&
+  return RequireAtLeast(zero_reads_to_fault, 1, "zero_reads_to_fault", why) &&
          // One frame cannot repeat: with 1 every reading would be frozen.
-         Require(frozen_frames_to_fault >= 2,
-                 "frozen_frames_to_fault must be at least 2, got " + std::to_string(frozen_frames_to_fault), why) &&
+         RequireAtLeast(frozen_frames_to_fault, 2, "frozen_frames_to_fault", why) &&
          RequirePositive(implausible_residual_mT, "implausible_residual_mT", why) &&
-         Require(implausible_frames_to_fault >= 1,
-                 "implausible_frames_to_fault must be at least 1, got " + std::to_string(implausible_frames_to_fault),
-                 why) &&
-         Require(healthy_frames_to_recover >= 1,
-                 "healthy_frames_to_recover must be at least 1, got " + std::to_string(healthy_frames_to_recover),
-                 why) &&
-         Require(clip_lsb >= 1, "clip_lsb must be at least 1, got " + std::to_string(clip_lsb), why);
+         RequireAtLeast(implausible_frames_to_fault, 1, "implausible_frames_to_fault", why) &&
+         RequireAtLeast(healthy_frames_to_recover, 1, "healthy_frames_to_recover", why) &&
+         RequireAtLeast(clip_lsb, 1, "clip_lsb", why);
 }
 
 SensorHealthMonitor::SensorHealthMonitor(const SensorHealthOptions& options) : options_(options) {

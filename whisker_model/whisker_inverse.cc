@@ -90,22 +90,17 @@ HallUnitVariation WhiskerCalibration::ToVariation() const {
 }
 
 bool CalibrationSweepOptions::IsValid(std::string* why) const {
-  return Require(max_inclination_rad > 0.0 && max_inclination_rad < 0.5 * kPi,
-                 "max_inclination_rad must be in (0, pi/2), got " + NumberText(max_inclination_rad), why) &&
-         Require(num_inclinations >= 1, "num_inclinations must be at least 1, got " + std::to_string(num_inclinations),
-                 why) &&
-         Require(num_azimuths >= 1, "num_azimuths must be at least 1, got " + std::to_string(num_azimuths), why) &&
-         Require(num_rest_samples >= 0,
-                 "num_rest_samples must not be negative, got " + std::to_string(num_rest_samples), why);
+  return RequireIn(max_inclination_rad, 0.0, 0.5 * kPi, "(0, pi/2)", "max_inclination_rad", why) &&
+         RequireAtLeast(num_inclinations, 1, "num_inclinations", why) &&
+         RequireAtLeast(num_azimuths, 1, "num_azimuths", why) &&
+         RequireNotNegative(num_rest_samples, "num_rest_samples", why);
 }
 
 bool WhiskerInverseOptions::IsValid(std::string* why) const {
-  return Require(max_iterations >= 1, "max_iterations must be at least 1, got " + std::to_string(max_iterations),
-                 why) &&
+  return RequireAtLeast(max_iterations, 1, "max_iterations", why) &&
          RequireNotNegative(step_tolerance_rad, "step_tolerance_rad", why) &&
          RequirePositive(jacobian_step_rad, "jacobian_step_rad", why) &&
-         Require(max_inclination_rad > 0.0 && max_inclination_rad < kPi,
-                 "max_inclination_rad must be in (0, pi), got " + NumberText(max_inclination_rad), why) &&
+         RequireIn(max_inclination_rad, 0.0, kPi, "(0, pi)", "max_inclination_rad", why) &&
          RequirePositive(contact_threshold_sigmas, "contact_threshold_sigmas", why);
 }
 

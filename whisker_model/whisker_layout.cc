@@ -25,8 +25,7 @@ bool WhiskerLayoutOptions::IsValid(std::string* why) const {
          RequirePositive(side_array_y_m, "side_array_y_m", why) &&
          RequirePositive(side_pivot_height_m, "side_pivot_height_m", why) &&
          // From horizontal (pi/2) to straight down (pi), see MakeRm3WhiskerLayout.
-         Require(side_tilt_rad >= 0.5 * M_PI && side_tilt_rad <= M_PI,
-                 "side_tilt_rad must be in [pi/2, pi], got " + NumberText(side_tilt_rad), why);
+         RequireIn(side_tilt_rad, 0.5 * M_PI, M_PI, "[pi/2, pi]", "side_tilt_rad", why);
 }
 
 std::array<WhiskerMount, kNumWhiskers> MakeRm3WhiskerLayout(const WhiskerLayoutOptions& options) {

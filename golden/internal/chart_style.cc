@@ -18,13 +18,10 @@ constexpr int kMaxFigurePx = 8192;
 constexpr int kMaxTextScale = 8;
 
 bool FigureSizeIsValid(int width_px, int height_px, int margin_px, int text_scale, std::string* why) {
-  return Require(width_px >= 1 && width_px <= kMaxFigurePx,
-                 "width_px must be in [1, 8192], got " + std::to_string(width_px), why) &&
-         Require(height_px >= 1 && height_px <= kMaxFigurePx,
-                 "height_px must be in [1, 8192], got " + std::to_string(height_px), why) &&
-         Require(margin_px >= 0, "margin_px must not be negative, got " + std::to_string(margin_px), why) &&
-         Require(text_scale >= 1 && text_scale <= kMaxTextScale,
-                 "text_scale must be in [1, 8], got " + std::to_string(text_scale), why);
+  return RequireIn(width_px, 1, kMaxFigurePx, "[1, 8192]", "width_px", why) &&
+         RequireIn(height_px, 1, kMaxFigurePx, "[1, 8192]", "height_px", why) &&
+         RequireNotNegative(margin_px, "margin_px", why) &&
+         RequireIn(text_scale, 1, kMaxTextScale, "[1, 8]", "text_scale", why);
 }
 
 bool WidthIsValid(const std::string& name, double width_px, std::string* why) {

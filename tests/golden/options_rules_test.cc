@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "golden/chart.h"
 #include "golden/curve_chart.h"
@@ -28,57 +29,46 @@ INSTANTIATE_TEST_SUITE_P(
                                     "max_differing_pixels must not be negative, got -1")),
     RuleName);
 
+// The rules of a figure's size, which SnapshotOptions, ChartOptions and
+// CurveChartOptions share, then the struct's own `rules`.
+template <class Options>
+std::vector<BrokenRule> FigureSizeRulesAnd(std::vector<BrokenRule> rules) {
+  std::vector<BrokenRule> all = {
+      Broken<Options>("WidthMustBeAtLeastOnePixel", [](Options* o) { o->width_px = 0; },
+                      "width_px must be in [1, 8192], got 0"),
+      Broken<Options>("WidthMustFitTheRenderer", [](Options* o) { o->width_px = 8193; },
+                      "width_px must be in [1, 8192], got 8193"),
+      Broken<Options>("HeightMustBeInRange", [](Options* o) { o->height_px = -1; },
+                      "height_px must be in [1, 8192], got -1"),
+      Broken<Options>("MarginMustNotBeNegative", [](Options* o) { o->margin_px = -1; },
+                      "margin_px must not be negative, got -1"),
+      Broken<Options>("TextScaleMustBeInRange", [](Options* o) { o->text_scale = 9; },
+                      "text_scale must be in [1, 8], got 9")};
+  all.insert(all.end(), rules.begin(), rules.end());
+  return all;
+}
+
 INSTANTIATE_TEST_SUITE_P(
     SnapshotOptions, RuleTest,
-    testing::Values(
-        Broken<SnapshotOptions>("WidthMustBeAtLeastOnePixel", [](SnapshotOptions* o) { o->width_px = 0; },
-                                "width_px must be in [1, 8192], got 0"),
-        Broken<SnapshotOptions>("WidthMustFitTheRenderer", [](SnapshotOptions* o) { o->width_px = 8193; },
-                                "width_px must be in [1, 8192], got 8193"),
-        Broken<SnapshotOptions>("HeightMustBeInRange", [](SnapshotOptions* o) { o->height_px = -1; },
-                                "height_px must be in [1, 8192], got -1"),
-        Broken<SnapshotOptions>("MarginMustNotBeNegative", [](SnapshotOptions* o) { o->margin_px = -1; },
-                                "margin_px must not be negative, got -1"),
-        Broken<SnapshotOptions>("TextScaleMustBeInRange", [](SnapshotOptions* o) { o->text_scale = 9; },
-                                "text_scale must be in [1, 8], got 9"),
+    testing::ValuesIn(FigureSizeRulesAnd<SnapshotOptions>({
         Broken<SnapshotOptions>("PointSizeMustBePositive", [](SnapshotOptions* o) { o->point_size = 0.0; },
                                 "point_size must be positive and finite, got 0"),
         Broken<SnapshotOptions>("PathWidthMustBeFinite", [](SnapshotOptions* o) { o->path_width_px = INFINITY; },
-                                "path_width_px must be positive and finite, got inf")),
+                                "path_width_px must be positive and finite, got inf")})),
     RuleName);
 
 INSTANTIATE_TEST_SUITE_P(
     ChartOptions, RuleTest,
-    testing::Values(
-        Broken<ChartOptions>("WidthMustBeAtLeastOnePixel", [](ChartOptions* o) { o->width_px = 0; },
-                             "width_px must be in [1, 8192], got 0"),
-        Broken<ChartOptions>("WidthMustFitTheRenderer", [](ChartOptions* o) { o->width_px = 8193; },
-                             "width_px must be in [1, 8192], got 8193"),
-        Broken<ChartOptions>("HeightMustBeInRange", [](ChartOptions* o) { o->height_px = -1; },
-                             "height_px must be in [1, 8192], got -1"),
-        Broken<ChartOptions>("MarginMustNotBeNegative", [](ChartOptions* o) { o->margin_px = -1; },
-                             "margin_px must not be negative, got -1"),
-        Broken<ChartOptions>("TextScaleMustBeInRange", [](ChartOptions* o) { o->text_scale = 9; },
-                             "text_scale must be in [1, 8], got 9"),
+    testing::ValuesIn(FigureSizeRulesAnd<ChartOptions>({
         Broken<ChartOptions>("LineWidthMustBePositive", [](ChartOptions* o) { o->line_width_px = -2.5; },
                              "line_width_px must be positive and finite, got -2.5"),
         Broken<ChartOptions>("MarkerSizeMustBePositive", [](ChartOptions* o) { o->marker_size_px = 0.0; },
-                             "marker_size_px must be positive and finite, got 0")),
+                             "marker_size_px must be positive and finite, got 0")})),
     RuleName);
 
 INSTANTIATE_TEST_SUITE_P(
     CurveChartOptions, RuleTest,
-    testing::Values(
-        Broken<CurveChartOptions>("WidthMustBeAtLeastOnePixel", [](CurveChartOptions* o) { o->width_px = 0; },
-                                  "width_px must be in [1, 8192], got 0"),
-        Broken<CurveChartOptions>("WidthMustFitTheRenderer", [](CurveChartOptions* o) { o->width_px = 8193; },
-                                  "width_px must be in [1, 8192], got 8193"),
-        Broken<CurveChartOptions>("HeightMustBeInRange", [](CurveChartOptions* o) { o->height_px = -1; },
-                                  "height_px must be in [1, 8192], got -1"),
-        Broken<CurveChartOptions>("MarginMustNotBeNegative", [](CurveChartOptions* o) { o->margin_px = -1; },
-                                  "margin_px must not be negative, got -1"),
-        Broken<CurveChartOptions>("TextScaleMustBeInRange", [](CurveChartOptions* o) { o->text_scale = 9; },
-                                  "text_scale must be in [1, 8], got 9"),
+    testing::ValuesIn(FigureSizeRulesAnd<CurveChartOptions>({
         Broken<CurveChartOptions>("XStartMustBeFinite", [](CurveChartOptions* o) { o->x_start = NAN; },
                                   "x_start must be finite, got nan"),
         Broken<CurveChartOptions>("XStepMustBePositive", [](CurveChartOptions* o) { o->x_step = 0.0; },
@@ -92,7 +82,7 @@ INSTANTIATE_TEST_SUITE_P(
         Broken<CurveChartOptions>("LineWidthMustBePositive", [](CurveChartOptions* o) { o->line_width_px = 0.0; },
                                   "line_width_px must be positive and finite, got 0"),
         Broken<CurveChartOptions>("ReferenceLineWidthMustBeInRange", [](CurveChartOptions* o) { o->reference_line_width_px = 17; },
-                                  "reference_line_width_px must be in [1, 16], got 17")),
+                                  "reference_line_width_px must be in [1, 16], got 17")})),
     RuleName);
 
 TEST(GoldenOptions, DefaultsAndTheGoldenChecksComparisonAreValid) {

@@ -23,22 +23,19 @@ void ExpectRejected(const std::string& bytes, const std::string& message) {
   }
 }
 
+// `bytes` with its first `from` made `to`.
+std::string Replaced(std::string bytes, const std::string& from, const std::string& to) {
+  return bytes.replace(bytes.find(from), from.size(), to);
+}
+
 TEST(Pcd, DecodeRejectsWhatTheBenchNeverWritesNamingTheOffset) {
   const std::string good = EncodePcd({{1, 2, 3}, {4, 5, 6}});
   ExpectRejected(good.substr(0, good.size() - 1), "expected 24 bytes of points, found 23");
   ExpectRejected(good.substr(0, 60), "header ends before 'DATA binary'");
-  std::string ascii = good;
-  ascii.replace(ascii.find("DATA binary"), 11, "DATA ascii ");
-  ExpectRejected(ascii, "expected 'DATA binary'");
-  std::string rgb = good;
-  rgb.replace(rgb.find("FIELDS x y z"), 12, "FIELDS x y r");
-  ExpectRejected(rgb, "expected 'FIELDS x y z'");
-  std::string huge = good;
-  huge.replace(huge.find("POINTS 2"), 8, "POINTS 99999999999");
-  ExpectRejected(huge, "expected 'POINTS <count>'");
-  std::string mismatch = good;
-  mismatch.replace(mismatch.find("WIDTH 2"), 7, "WIDTH 3");
-  ExpectRejected(mismatch, "WIDTH 3 and POINTS 2 differ");
+  ExpectRejected(Replaced(good, "DATA binary", "DATA ascii "), "expected 'DATA binary'");
+  ExpectRejected(Replaced(good, "FIELDS x y z", "FIELDS x y r"), "expected 'FIELDS x y z'");
+  ExpectRejected(Replaced(good, "POINTS 2", "POINTS 99999999999"), "expected 'POINTS <count>'");
+  ExpectRejected(Replaced(good, "WIDTH 2", "WIDTH 3"), "WIDTH 3 and POINTS 2 differ");
 }
 
 }  // namespace

@@ -7,11 +7,15 @@
 // Field names and order follow the .msg definitions of ros2/common_interfaces
 // exactly, since readers decode by the embedded schema text; the structs live
 // in wb::ros so that "Pose" or "Imu" cannot collide with the bench's own types.
+// Each lists its fields in that order once, in WireFields(), for both writing
+// and reading.
 
 #include <array>
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <tuple>
+#include <type_traits>
 #include <vector>
 
 #include "io/cdr.h"
@@ -23,6 +27,7 @@ struct Time {
   static constexpr std::string_view kTypeName = "builtin_interfaces/msg/Time";
   int32_t sec = 0;
   uint32_t nanosec = 0;
+  auto WireFields() { return std::tie(sec, nanosec); }
 };
 // Splits nanoseconds into sec + nanosec (0 <= nanosec < 1e9). Throws if the
 // seconds do not fit the int32 field.
@@ -32,34 +37,41 @@ struct Header {
   static constexpr std::string_view kTypeName = "std_msgs/msg/Header";
   Time stamp;
   std::string frame_id;
+  auto WireFields() { return std::tie(stamp, frame_id); }
 };
 
 struct Point {
   static constexpr std::string_view kTypeName = "geometry_msgs/msg/Point";
+  static constexpr size_t kMinCdrBytes = 24;  // 3 float64
   double x = 0, y = 0, z = 0;
+  auto WireFields() { return std::tie(x, y, z); }
 };
 
 struct Vector3 {
   static constexpr std::string_view kTypeName = "geometry_msgs/msg/Vector3";
   double x = 0, y = 0, z = 0;
+  auto WireFields() { return std::tie(x, y, z); }
 };
 
 // Scalar-last, w defaults to 1 as in the .msg file (identity rotation).
 struct Quaternion {
   static constexpr std::string_view kTypeName = "geometry_msgs/msg/Quaternion";
   double x = 0, y = 0, z = 0, w = 1;
+  auto WireFields() { return std::tie(x, y, z, w); }
 };
 
 struct Pose {
   static constexpr std::string_view kTypeName = "geometry_msgs/msg/Pose";
   Point position;
   Quaternion orientation;
+  auto WireFields() { return std::tie(position, orientation); }
 };
 
 struct Twist {
   static constexpr std::string_view kTypeName = "geometry_msgs/msg/Twist";
   Vector3 linear;
   Vector3 angular;
+  auto WireFields() { return std::tie(linear, angular); }
 };
 
 // Covariances are row-major 6x6 over (x, y, z, rot_x, rot_y, rot_z).
@@ -67,32 +79,38 @@ struct PoseWithCovariance {
   static constexpr std::string_view kTypeName = "geometry_msgs/msg/PoseWithCovariance";
   Pose pose;
   std::array<double, 36> covariance{};
+  auto WireFields() { return std::tie(pose, covariance); }
 };
 
 struct TwistWithCovariance {
   static constexpr std::string_view kTypeName = "geometry_msgs/msg/TwistWithCovariance";
   Twist twist;
   std::array<double, 36> covariance{};
+  auto WireFields() { return std::tie(twist, covariance); }
 };
 
 struct PoseStamped {
   static constexpr std::string_view kTypeName = "geometry_msgs/msg/PoseStamped";
   Header header;
   Pose pose;
+  auto WireFields() { return std::tie(header, pose); }
 };
 
 struct Transform {
   static constexpr std::string_view kTypeName = "geometry_msgs/msg/Transform";
   Vector3 translation;
   Quaternion rotation;
+  auto WireFields() { return std::tie(translation, rotation); }
 };
 
 // Pose of child_frame_id in header.frame_id.
 struct TransformStamped {
   static constexpr std::string_view kTypeName = "geometry_msgs/msg/TransformStamped";
+  static constexpr size_t kMinCdrBytes = 56;  // at least its Transform: 7 float64
   Header header;
   std::string child_frame_id;
   Transform transform;
+  auto WireFields() { return std::tie(header, child_frame_id, transform); }
 };
 
 // Pose in header.frame_id, twist in child_frame_id.
@@ -102,6 +120,7 @@ struct Odometry {
   std::string child_frame_id;
   PoseWithCovariance pose;
   TwistWithCovariance twist;
+  auto WireFields() { return std::tie(header, child_frame_id, pose, twist); }
 };
 
 // Covariances row-major 3x3; element 0 = -1 marks "no estimate" (REP-145).
@@ -114,6 +133,10 @@ struct Imu {
   std::array<double, 9> angular_velocity_covariance{};
   Vector3 linear_acceleration;
   std::array<double, 9> linear_acceleration_covariance{};
+  auto WireFields() {
+    return std::tie(header, orientation, orientation_covariance, angular_velocity, angular_velocity_covariance,
+                    linear_acceleration, linear_acceleration_covariance);
+  }
 };
 
 struct JointState {
@@ -123,11 +146,13 @@ struct JointState {
   std::vector<double> position;
   std::vector<double> velocity;
   std::vector<double> effort;
+  auto WireFields() { return std::tie(header, name, position, velocity, effort); }
 };
 
 struct TFMessage {
   static constexpr std::string_view kTypeName = "tf2_msgs/msg/TFMessage";
   std::vector<TransformStamped> transforms;
+  auto WireFields() { return std::tie(transforms); }
 };
 
 // Our raw whisker readings: one entry per whisker, in whisker index order.
@@ -138,6 +163,7 @@ struct HallReadings {
   std::vector<int16_t> bx_lsb;
   std::vector<int16_t> by_lsb;
   std::vector<int16_t> bz_lsb;
+  auto WireFields() { return std::tie(header, lsb_mt, bx_lsb, by_lsb, bz_lsb); }
 };
 
 // Our simulation ground truth per whisker, in whisker index order.
@@ -148,120 +174,45 @@ struct WhiskerTruth {
   std::vector<float> deflection_x_rad;
   std::vector<float> deflection_y_rad;
   std::vector<bool> in_contact;
+  auto WireFields() { return std::tie(header, tip_robot, deflection_x_rad, deflection_y_rad, in_contact); }
 };
 
-// The fields of each message in .msg order ([foxglove-cdr: CdrWriter.ts]; [dds-xtypes: 7.6.2.1.2]), listed once for
-// both directions: Fields(CdrWriteArchive&, msg) writes them,
-// Fields(CdrReadArchive&, msg) reads them (cdr.h).
-template <class Archive>
-void Fields(Archive& a, Time& m) {
-  a.Value(m.sec);
-  a.Value(m.nanosec);
+// How one field goes over the wire, by its type: a nested message by its own
+// fields, a std::array as a fixed array, a std::vector as a sequence (of
+// messages, whose least size bounds the count a reader accepts: kMinCdrBytes),
+// anything else as a primitive (cdr.h).
+template <typename T, typename = void>
+struct IsMessage : std::false_type {};
+template <typename T>
+struct IsMessage<T, std::void_t<decltype(T::kTypeName)>> : std::true_type {};
+
+template <class Archive, typename T>
+void Field(Archive& a, T& field) {
+  if constexpr (IsMessage<T>::value) {
+    Fields(a, field);
+  } else {
+    a.Value(field);
+  }
 }
-template <class Archive>
-void Fields(Archive& a, Header& m) {
-  Fields(a, m.stamp);
-  a.Value(m.frame_id);
+template <class Archive, typename T, size_t N>
+void Field(Archive& a, std::array<T, N>& field) {
+  a.FixedArray(field);
 }
-template <class Archive>
-void Fields(Archive& a, Point& m) {
-  a.Value(m.x);
-  a.Value(m.y);
-  a.Value(m.z);
+template <class Archive, typename T>
+void Field(Archive& a, std::vector<T>& field) {
+  if constexpr (IsMessage<T>::value) {
+    a.Messages(field, T::kMinCdrBytes);
+  } else {
+    a.Sequence(field);
+  }
 }
-template <class Archive>
-void Fields(Archive& a, Vector3& m) {
-  a.Value(m.x);
-  a.Value(m.y);
-  a.Value(m.z);
-}
-template <class Archive>
-void Fields(Archive& a, Quaternion& m) {
-  a.Value(m.x);
-  a.Value(m.y);
-  a.Value(m.z);
-  a.Value(m.w);
-}
-template <class Archive>
-void Fields(Archive& a, Pose& m) {
-  Fields(a, m.position);
-  Fields(a, m.orientation);
-}
-template <class Archive>
-void Fields(Archive& a, Twist& m) {
-  Fields(a, m.linear);
-  Fields(a, m.angular);
-}
-template <class Archive>
-void Fields(Archive& a, PoseWithCovariance& m) {
-  Fields(a, m.pose);
-  a.FixedArray(m.covariance);
-}
-template <class Archive>
-void Fields(Archive& a, TwistWithCovariance& m) {
-  Fields(a, m.twist);
-  a.FixedArray(m.covariance);
-}
-template <class Archive>
-void Fields(Archive& a, PoseStamped& m) {
-  Fields(a, m.header);
-  Fields(a, m.pose);
-}
-template <class Archive>
-void Fields(Archive& a, Transform& m) {
-  Fields(a, m.translation);
-  Fields(a, m.rotation);
-}
-template <class Archive>
-void Fields(Archive& a, TransformStamped& m) {
-  Fields(a, m.header);
-  a.Value(m.child_frame_id);
-  Fields(a, m.transform);
-}
-template <class Archive>
-void Fields(Archive& a, Odometry& m) {
-  Fields(a, m.header);
-  a.Value(m.child_frame_id);
-  Fields(a, m.pose);
-  Fields(a, m.twist);
-}
-template <class Archive>
-void Fields(Archive& a, Imu& m) {
-  Fields(a, m.header);
-  Fields(a, m.orientation);
-  a.FixedArray(m.orientation_covariance);
-  Fields(a, m.angular_velocity);
-  a.FixedArray(m.angular_velocity_covariance);
-  Fields(a, m.linear_acceleration);
-  a.FixedArray(m.linear_acceleration_covariance);
-}
-template <class Archive>
-void Fields(Archive& a, JointState& m) {
-  Fields(a, m.header);
-  a.Sequence(m.name);
-  a.Sequence(m.position);
-  a.Sequence(m.velocity);
-  a.Sequence(m.effort);
-}
-template <class Archive>
-void Fields(Archive& a, TFMessage& m) {
-  a.Messages(m.transforms, 56);  // a TransformStamped takes at least its 56-byte Transform
-}
-template <class Archive>
-void Fields(Archive& a, HallReadings& m) {
-  Fields(a, m.header);
-  a.Value(m.lsb_mt);
-  a.Sequence(m.bx_lsb);
-  a.Sequence(m.by_lsb);
-  a.Sequence(m.bz_lsb);
-}
-template <class Archive>
-void Fields(Archive& a, WhiskerTruth& m) {
-  Fields(a, m.header);
-  a.Messages(m.tip_robot, 24);  // Point = 3 float64
-  a.Sequence(m.deflection_x_rad);
-  a.Sequence(m.deflection_y_rad);
-  a.Sequence(m.in_contact);
+
+// A message's fields in .msg order ([foxglove-cdr: CdrWriter.ts]; [dds-xtypes: 7.6.2.1.2]), listed once for both
+// directions by its WireFields(): Fields(CdrWriteArchive&, msg) writes them, Fields(CdrReadArchive&, msg) reads
+// them (cdr.h).
+template <class Archive, typename Msg>
+void Fields(Archive& a, Msg& m) {
+  std::apply([&a](auto&... fields) { (Field(a, fields), ...); }, m.WireFields());
 }
 
 // A complete CDR message: encapsulation header + payload.

@@ -8,16 +8,10 @@
 #include <string>
 
 #include "replay/metrics.h"
+#include "tests/common/broken_rule.h"
 
 namespace wb {
 namespace {
-
-template <typename Options>
-std::string WhyInvalid(const Options& options) {
-  std::string why;
-  EXPECT_FALSE(options.IsValid(&why));
-  return why;
-}
 
 Trajectory Line(int poses) {
   Trajectory t;
@@ -30,76 +24,62 @@ Trajectory Line(int poses) {
   return t;
 }
 
-TEST(MetricsOptions, DefaultsAreValid) {
+TEST(MetricsOptions, DefaultsAndAnAlignedScaleCorrectionAreValid) {
   std::string why;
   EXPECT_TRUE(AssociationOptions{}.IsValid(&why)) << why;
   EXPECT_TRUE(ApeOptions{}.IsValid(&why)) << why;
   EXPECT_TRUE(RpeOptions{}.IsValid(&why)) << why;
+  ApeOptions scaled;
+  scaled.correct_scale = true;
+  scaled.alignment = Alignment::kSe2;
+  EXPECT_TRUE(scaled.IsValid(&why)) << why;
 }
 
-TEST(AssociationOptions, MaxTimeDifferenceMustBeFiniteAndNotNegative) {
-  AssociationOptions options;
-  options.max_time_difference_s = -0.1;
-  EXPECT_EQ(WhyInvalid(options), "max_time_difference_s must be a finite number >= 0, got -0.1");
-  options.max_time_difference_s = NAN;
-  EXPECT_EQ(WhyInvalid(options), "max_time_difference_s must be a finite number >= 0, got nan");
-}
+class MetricsRuleTest : public testing::TestWithParam<BrokenRule> {};
 
-TEST(AssociationOptions, EstimateTimeOffsetMustBeFinite) {
-  AssociationOptions options;
-  options.estimate_time_offset_s = INFINITY;
-  EXPECT_EQ(WhyInvalid(options), "estimate_time_offset_s must be a finite number, got inf");
-}
+TEST_P(MetricsRuleTest, BrokenItNamesTheFieldAndWhatIsExpected) { EXPECT_EQ(GetParam().why_invalid(), GetParam().why); }
 
-TEST(AssociationOptions, AssociateByStampRefusesInvalidOptions) {
-  AssociationOptions options;
-  options.max_time_difference_s = -1.0;
-  try {
-    AssociateByStamp(Line(3), Line(3), options);
-    FAIL() << "invalid options were accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "AssociateByStamp: max_time_difference_s must be a finite number >= 0, got -1");
-  }
-}
+INSTANTIATE_TEST_SUITE_P(
+    AssociationOptions, MetricsRuleTest,
+    testing::Values(
+        Broken<AssociationOptions>("MaxTimeDifferenceMustNotBeNegative",
+                                   [](AssociationOptions* o) { o->max_time_difference_s = -0.1; },
+                                   "max_time_difference_s must be a finite number >= 0, got -0.1"),
+        Broken<AssociationOptions>("MaxTimeDifferenceMustBeFinite",
+                                   [](AssociationOptions* o) { o->max_time_difference_s = NAN; },
+                                   "max_time_difference_s must be a finite number >= 0, got nan"),
+        Broken<AssociationOptions>("EstimateTimeOffsetMustBeFinite",
+                                   [](AssociationOptions* o) { o->estimate_time_offset_s = INFINITY; },
+                                   "estimate_time_offset_s must be a finite number, got inf")),
+    RuleName);
 
-TEST(ApeOptions, ScaleCorrectionNeedsAnAlignment) {
-  ApeOptions options;
-  options.correct_scale = true;
-  EXPECT_EQ(WhyInvalid(options),
-            "correct_scale needs alignment kSe3 or kSe2 (evo's scale-only mode is not offered), got alignment kNone");
-  options.alignment = Alignment::kSe2;
-  std::string why;
-  EXPECT_TRUE(options.IsValid(&why)) << why;
-}
+INSTANTIATE_TEST_SUITE_P(
+    ApeOptions, MetricsRuleTest,
+    testing::Values(Broken<ApeOptions>("ScaleCorrectionNeedsAnAlignment", [](ApeOptions* o) { o->correct_scale = true; },
+                                       "correct_scale needs alignment kSe3 or kSe2 (evo's scale-only mode is not "
+                                       "offered), got alignment kNone")),
+    RuleName);
 
-TEST(ApeOptions, ComputeApeRefusesInvalidOptions) {
-  ApeOptions options;
-  options.correct_scale = true;
-  try {
-    ComputeApe(Line(3), Line(3), options);
-    FAIL() << "invalid options were accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(),
-                 "ComputeApe: correct_scale needs alignment kSe3 or kSe2 (evo's scale-only mode is not offered), "
-                 "got alignment kNone");
-  }
-}
+INSTANTIATE_TEST_SUITE_P(RpeOptions, MetricsRuleTest,
+                         testing::Values(Broken<RpeOptions>("DeltaMustBeAtLeastOneFrame",
+                                                            [](RpeOptions* o) { o->delta_frames = 0; },
+                                                            "delta_frames must be at least 1, got 0")),
+                         RuleName);
 
-TEST(RpeOptions, DeltaMustBeAtLeastOneFrame) {
-  RpeOptions options;
-  options.delta_frames = 0;
-  EXPECT_EQ(WhyInvalid(options), "delta_frames must be at least 1, got 0");
-}
-
-TEST(RpeOptions, ComputeRpeRefusesInvalidOptions) {
-  RpeOptions options;
-  options.delta_frames = -2;
-  try {
-    ComputeRpe(Line(3), Line(3), options);
-    FAIL() << "invalid options were accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "ComputeRpe: delta_frames must be at least 1, got -2");
-  }
+TEST(MetricsOptions, TheMetricsRefuseInvalidOptionsWithTheRule) {
+  AssociationOptions association;
+  association.max_time_difference_s = -1.0;
+  EXPECT_EQ(InvalidArgumentOf([&] { AssociateByStamp(Line(3), Line(3), association); }),
+            "AssociateByStamp: max_time_difference_s must be a finite number >= 0, got -1");
+  ApeOptions ape;
+  ape.correct_scale = true;
+  EXPECT_EQ(InvalidArgumentOf([&] { ComputeApe(Line(3), Line(3), ape); }),
+            "ComputeApe: correct_scale needs alignment kSe3 or kSe2 (evo's scale-only mode is not offered), "
+            "got alignment kNone");
+  RpeOptions rpe;
+  rpe.delta_frames = -2;
+  EXPECT_EQ(InvalidArgumentOf([&] { ComputeRpe(Line(3), Line(3), rpe); }),
+            "ComputeRpe: delta_frames must be at least 1, got -2");
 }
 
 }  // namespace

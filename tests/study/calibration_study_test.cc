@@ -8,14 +8,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "tests/common/broken_rule.h"
+
 namespace wb {
 namespace {
-
-std::string WhyNotValid(const CalibrationStudyOptions& options) {
-  std::string why;
-  EXPECT_FALSE(options.IsValid(&why));
-  return why;
-}
 
 TEST(CalibrationStudyTest, RecordsOneSpinPerPlaceAndEachTrackOnceAndRejectsAnUnknownPlace) {
   CalibrationStudyOptions options;
@@ -33,53 +29,41 @@ TEST(CalibrationStudyOptions, TheDefaultsAreValid) {
   EXPECT_TRUE(CalibrationStudyOptions{}.IsValid(&why)) << why;
 }
 
-TEST(CalibrationStudyOptions, AHandPickedThresholdIsPositiveAndFinite) {
-  CalibrationStudyOptions options;
-  options.manual_thresholds = {0.001, 0.0};
-  EXPECT_EQ(WhyNotValid(options), "manual_thresholds must be positive and finite, got 0");
-  options.manual_thresholds = {std::nan("")};
-  EXPECT_EQ(WhyNotValid(options), "manual_thresholds must be positive and finite, got nan");
+class CalibrationStudyRuleTest : public testing::TestWithParam<BrokenRule> {};
+
+TEST_P(CalibrationStudyRuleTest, BrokenItNamesTheFieldAndWhatIsExpected) {
+  EXPECT_EQ(GetParam().why_invalid(), GetParam().why);
 }
 
-TEST(CalibrationStudyOptions, LoopsAreOneToTwenty) {
-  CalibrationStudyOptions options;
-  options.loops = 0;
-  EXPECT_EQ(WhyNotValid(options), "loops must be 1..20, got 0");
-}
-
-TEST(CalibrationStudyOptions, AtLeastOneJobRuns) {
-  CalibrationStudyOptions options;
-  options.jobs = -2;
-  EXPECT_EQ(WhyNotValid(options), "jobs must be at least 1, got -2");
-}
-
-TEST(CalibrationStudyOptions, TheOutputFolderHasAName) {
-  CalibrationStudyOptions options;
-  options.output_dir = "";
-  EXPECT_EQ(WhyNotValid(options), "output_dir must name a folder, got an empty name");
-}
-
-TEST(CalibrationStudyOptions, NoPlaceIsListedTwice) {
-  CalibrationStudyOptions options;
-  options.places = {"B1", "F2", "B1"};
-  EXPECT_EQ(WhyNotValid(options), "places list 'B1' twice");
-}
-
-TEST(CalibrationStudyOptions, NoTrackIsListedTwice) {
-  CalibrationStudyOptions options;
-  options.tracks = {"eight", "eight"};
-  EXPECT_EQ(WhyNotValid(options), "tracks list 'eight' twice");
-}
+INSTANTIATE_TEST_SUITE_P(
+    CalibrationStudyOptions, CalibrationStudyRuleTest,
+    testing::Values(
+        Broken<CalibrationStudyOptions>("AHandPickedThresholdIsPositive",
+                                        [](CalibrationStudyOptions* o) { o->manual_thresholds = {0.001, 0.0}; },
+                                        "manual_thresholds must be positive and finite, got 0"),
+        Broken<CalibrationStudyOptions>("AHandPickedThresholdIsFinite",
+                                        [](CalibrationStudyOptions* o) { o->manual_thresholds = {std::nan("")}; },
+                                        "manual_thresholds must be positive and finite, got nan"),
+        Broken<CalibrationStudyOptions>("LoopsAreOneToTwenty", [](CalibrationStudyOptions* o) { o->loops = 0; },
+                                        "loops must be 1..20, got 0"),
+        Broken<CalibrationStudyOptions>("AtLeastOneJobRuns", [](CalibrationStudyOptions* o) { o->jobs = -2; },
+                                        "jobs must be at least 1, got -2"),
+        Broken<CalibrationStudyOptions>("TheOutputFolderHasAName",
+                                        [](CalibrationStudyOptions* o) { o->output_dir = ""; },
+                                        "output_dir must name a folder, got an empty name"),
+        Broken<CalibrationStudyOptions>("NoPlaceIsListedTwice",
+                                        [](CalibrationStudyOptions* o) { o->places = {"B1", "F2", "B1"}; },
+                                        "places list 'B1' twice"),
+        Broken<CalibrationStudyOptions>("NoTrackIsListedTwice",
+                                        [](CalibrationStudyOptions* o) { o->tracks = {"eight", "eight"}; },
+                                        "tracks list 'eight' twice")),
+    RuleName);
 
 TEST(CalibrationStudyOptions, OptionsThatAreNotValidFailBeforeAnyRecordingIsListed) {
   CalibrationStudyOptions options;
   options.loops = 0;
-  try {
-    CalibrationStudyDatasets(options);
-    FAIL() << "expected std::invalid_argument";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "calibration study: loops must be 1..20, got 0");
-  }
+  EXPECT_EQ(InvalidArgumentOf([&] { CalibrationStudyDatasets(options); }),
+            "calibration study: loops must be 1..20, got 0");
   EXPECT_THROW(RunCalibrationStudy(options, {}), std::invalid_argument);
 }
 

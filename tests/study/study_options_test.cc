@@ -8,15 +8,10 @@
 #include <stdexcept>
 
 #include "study/study_plan.h"
+#include "tests/common/broken_rule.h"
 
 namespace wb {
 namespace {
-
-std::string WhyNotValid(const StudyOptions& options) {
-  std::string why;
-  EXPECT_FALSE(options.IsValid(&why));
-  return why;
-}
 
 TEST(StudyOptions, TheDefaultsAreValid) {
   std::string why;
@@ -27,70 +22,42 @@ TEST(StudyOptions, TheDefaultsAreValid) {
   EXPECT_TRUE(faults.IsValid(&why)) << why;
 }
 
-TEST(StudyOptions, LoopsAreThePhasesDefaultOrOneToTwenty) {
-  StudyOptions options;
-  options.loops = 21;
-  EXPECT_EQ(WhyNotValid(options), "loops must be 0 (the phase's default) or 1..20, got 21");
-}
+class StudyRuleTest : public testing::TestWithParam<BrokenRule> {};
 
-TEST(StudyOptions, SeedsAreThePhasesDefaultOrOneToAHundred) {
-  StudyOptions options;
-  options.seeds = -1;
-  EXPECT_EQ(WhyNotValid(options), "seeds must be 0 (the phase's default) or 1..100, got -1");
-}
+TEST_P(StudyRuleTest, BrokenItNamesTheFieldAndWhatIsExpected) { EXPECT_EQ(GetParam().why_invalid(), GetParam().why); }
 
-TEST(StudyOptions, AtLeastOneJobRuns) {
-  StudyOptions options;
-  options.jobs = 0;
-  EXPECT_EQ(WhyNotValid(options), "jobs must be at least 1, got 0");
-}
-
-TEST(StudyOptions, TheOutputFolderHasAName) {
-  StudyOptions options;
-  options.output_dir = "";
-  EXPECT_EQ(WhyNotValid(options), "output_dir must name a folder, got an empty name");
-}
-
-TEST(StudyOptions, AtLeastOneEstimatorRuns) {
-  StudyOptions options;
-  options.estimators = {};
-  EXPECT_EQ(WhyNotValid(options), "estimators must name at least one estimator, got none");
-}
-
-TEST(StudyOptions, NoTrackIsListedTwice) {
-  StudyOptions options;
-  options.tracks = {"line", "circle", "line"};
-  EXPECT_EQ(WhyNotValid(options), "tracks list 'line' twice");
-}
-
-TEST(StudyOptions, NoConfigurationIsListedTwice) {
-  StudyOptions options;
-  options.configurations = {"S2", "S2"};
-  EXPECT_EQ(WhyNotValid(options), "configurations list 'S2' twice");
-}
-
-TEST(StudyOptions, NoEstimatorIsListedTwice) {
-  StudyOptions options;
-  options.estimators = {"core", "odometry", "core"};
-  EXPECT_EQ(WhyNotValid(options), "estimators list 'core' twice");
-}
-
-TEST(StudyOptions, TheFaultStudyRunsOneConfiguration) {
-  StudyOptions options;
-  options.phase = StudyPhase::kFaults;
-  options.configurations = {"S2", "N3"};
-  EXPECT_EQ(WhyNotValid(options), "configurations must be at most one in the fault study, got 2");
-}
+INSTANTIATE_TEST_SUITE_P(
+    StudyOptions, StudyRuleTest,
+    testing::Values(
+        Broken<StudyOptions>("LoopsAreThePhasesDefaultOrOneToTwenty", [](StudyOptions* o) { o->loops = 21; },
+                             "loops must be 0 (the phase's default) or 1..20, got 21"),
+        Broken<StudyOptions>("SeedsAreThePhasesDefaultOrOneToAHundred", [](StudyOptions* o) { o->seeds = -1; },
+                             "seeds must be 0 (the phase's default) or 1..100, got -1"),
+        Broken<StudyOptions>("AtLeastOneJobRuns", [](StudyOptions* o) { o->jobs = 0; },
+                             "jobs must be at least 1, got 0"),
+        Broken<StudyOptions>("TheOutputFolderHasAName", [](StudyOptions* o) { o->output_dir = ""; },
+                             "output_dir must name a folder, got an empty name"),
+        Broken<StudyOptions>("AtLeastOneEstimatorRuns", [](StudyOptions* o) { o->estimators = {}; },
+                             "estimators must name at least one estimator, got none"),
+        Broken<StudyOptions>("NoTrackIsListedTwice", [](StudyOptions* o) { o->tracks = {"line", "circle", "line"}; },
+                             "tracks list 'line' twice"),
+        Broken<StudyOptions>("NoConfigurationIsListedTwice", [](StudyOptions* o) { o->configurations = {"S2", "S2"}; },
+                             "configurations list 'S2' twice"),
+        Broken<StudyOptions>("NoEstimatorIsListedTwice",
+                             [](StudyOptions* o) { o->estimators = {"core", "odometry", "core"}; },
+                             "estimators list 'core' twice"),
+        Broken<StudyOptions>("TheFaultStudyRunsOneConfiguration",
+                             [](StudyOptions* o) {
+                               o->phase = StudyPhase::kFaults;
+                               o->configurations = {"S2", "N3"};
+                             },
+                             "configurations must be at most one in the fault study, got 2")),
+    RuleName);
 
 TEST(StudyOptions, PlanningOptionsThatAreNotValidThrowWithTheRule) {
   StudyOptions options;
   options.jobs = 0;
-  try {
-    PlanStudy(options);
-    FAIL() << "expected std::invalid_argument";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "study: jobs must be at least 1, got 0");
-  }
+  EXPECT_EQ(InvalidArgumentOf([&] { PlanStudy(options); }), "study: jobs must be at least 1, got 0");
 }
 
 TEST(StudyOptions, APhaseIsNamedAsOnTheCommandLineAndFoldersAsInStudyJson) {

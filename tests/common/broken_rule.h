@@ -1,11 +1,9 @@
 #pragma once
 
-// One test per rule of an options struct's IsValid (common/option_rules.h):
+// One test per rule of an options struct's IsValid (common/option_rules.h).
+// A test file lists the rules of its structs; the test itself (RuleTest) is in
+// broken_rule.cc, which its test program compiles:
 //
-//   class RuleTest : public testing::TestWithParam<BrokenRule> {};
-//   TEST_P(RuleTest, BrokenItNamesTheFieldAndWhatIsExpected) {
-//     EXPECT_EQ(GetParam().why_invalid(), GetParam().why);
-//   }
 //   INSTANTIATE_TEST_SUITE_P(WorldOptions, RuleTest, testing::Values(
 //       Broken<WorldOptions>("TimeStepMustBePositive", [](WorldOptions* o) { o->dt_s = 0.0; },
 //                            "dt_s must be positive, got 0")), RuleName);
@@ -40,6 +38,9 @@ BrokenRule Broken(std::string name, void (*spoil)(Options*), std::string why) {
           },
           std::move(why)};
 }
+
+// Default options with the rule broken give IsValid's message for it.
+class RuleTest : public testing::TestWithParam<BrokenRule> {};
 
 inline std::string RuleName(const testing::TestParamInfo<BrokenRule>& info) { return info.param.name; }
 inline void PrintTo(const BrokenRule& rule, std::ostream* os) { *os << rule.name; }

@@ -35,12 +35,8 @@ TEST(MetricsOptions, DefaultsAndAnAlignedScaleCorrectionAreValid) {
   EXPECT_TRUE(scaled.IsValid(&why)) << why;
 }
 
-class MetricsRuleTest : public testing::TestWithParam<BrokenRule> {};
-
-TEST_P(MetricsRuleTest, BrokenItNamesTheFieldAndWhatIsExpected) { EXPECT_EQ(GetParam().why_invalid(), GetParam().why); }
-
 INSTANTIATE_TEST_SUITE_P(
-    AssociationOptions, MetricsRuleTest,
+    AssociationOptions, RuleTest,
     testing::Values(
         Broken<AssociationOptions>("MaxTimeDifferenceMustNotBeNegative",
                                    [](AssociationOptions* o) { o->max_time_difference_s = -0.1; },
@@ -54,13 +50,13 @@ INSTANTIATE_TEST_SUITE_P(
     RuleName);
 
 INSTANTIATE_TEST_SUITE_P(
-    ApeOptions, MetricsRuleTest,
+    ApeOptions, RuleTest,
     testing::Values(Broken<ApeOptions>("ScaleCorrectionNeedsAnAlignment", [](ApeOptions* o) { o->correct_scale = true; },
                                        "correct_scale needs alignment kSe3 or kSe2 (evo's scale-only mode is not "
                                        "offered), got alignment kNone")),
     RuleName);
 
-INSTANTIATE_TEST_SUITE_P(RpeOptions, MetricsRuleTest,
+INSTANTIATE_TEST_SUITE_P(RpeOptions, RuleTest,
                          testing::Values(Broken<RpeOptions>("DeltaMustBeAtLeastOneFrame",
                                                             [](RpeOptions* o) { o->delta_frames = 0; },
                                                             "delta_frames must be at least 1, got 0")),

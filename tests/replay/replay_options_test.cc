@@ -20,12 +20,8 @@ TEST(ReplayOptions, DefaultsAreValid) {
   EXPECT_TRUE(ReplayOptions{}.IsValid(&why)) << why;
 }
 
-class ReplayRuleTest : public testing::TestWithParam<BrokenRule> {};
-
-TEST_P(ReplayRuleTest, BrokenItNamesTheFieldAndWhatIsExpected) { EXPECT_EQ(GetParam().why_invalid(), GetParam().why); }
-
 INSTANTIATE_TEST_SUITE_P(
-    ReplayOptions, ReplayRuleTest,
+    ReplayOptions, RuleTest,
     testing::Values(
         Broken<ReplayOptions>("MapVoxelSizeMustNotBeZero", [](ReplayOptions* o) { o->map_voxel_size_m = 0.0; },
                               "map_voxel_size_m must be a positive finite number, got 0"),

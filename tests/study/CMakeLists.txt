@@ -1,5 +1,6 @@
 wb_add_test_program(study_tests
   SOURCES
+    ../common/broken_rule.cc
     calibration_study_test.cc
     dataset_cache_test.cc
     dataset_key_test.cc

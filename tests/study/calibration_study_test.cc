@@ -29,14 +29,8 @@ TEST(CalibrationStudyOptions, TheDefaultsAreValid) {
   EXPECT_TRUE(CalibrationStudyOptions{}.IsValid(&why)) << why;
 }
 
-class CalibrationStudyRuleTest : public testing::TestWithParam<BrokenRule> {};
-
-TEST_P(CalibrationStudyRuleTest, BrokenItNamesTheFieldAndWhatIsExpected) {
-  EXPECT_EQ(GetParam().why_invalid(), GetParam().why);
-}
-
 INSTANTIATE_TEST_SUITE_P(
-    CalibrationStudyOptions, CalibrationStudyRuleTest,
+    CalibrationStudyOptions, RuleTest,
     testing::Values(
         Broken<CalibrationStudyOptions>("AHandPickedThresholdIsPositive",
                                         [](CalibrationStudyOptions* o) { o->manual_thresholds = {0.001, 0.0}; },

@@ -22,12 +22,8 @@ TEST(StudyOptions, TheDefaultsAreValid) {
   EXPECT_TRUE(faults.IsValid(&why)) << why;
 }
 
-class StudyRuleTest : public testing::TestWithParam<BrokenRule> {};
-
-TEST_P(StudyRuleTest, BrokenItNamesTheFieldAndWhatIsExpected) { EXPECT_EQ(GetParam().why_invalid(), GetParam().why); }
-
 INSTANTIATE_TEST_SUITE_P(
-    StudyOptions, StudyRuleTest,
+    StudyOptions, RuleTest,
     testing::Values(
         Broken<StudyOptions>("LoopsAreThePhasesDefaultOrOneToTwenty", [](StudyOptions* o) { o->loops = 21; },
                              "loops must be 0 (the phase's default) or 1..20, got 21"),

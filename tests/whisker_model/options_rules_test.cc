@@ -15,10 +15,6 @@
 namespace wb {
 namespace {
 
-class RuleTest : public testing::TestWithParam<BrokenRule> {};
-
-TEST_P(RuleTest, BrokenItNamesTheFieldAndWhatIsExpected) { EXPECT_EQ(GetParam().why_invalid(), GetParam().why); }
-
 INSTANTIATE_TEST_SUITE_P(
     HallSensorOptions, RuleTest,
     testing::Values(

@@ -170,6 +170,14 @@ class DatasetReaderTest : public PerTestDirectoryTest {
     return "";
   }
 
+  // What reading `recording`, saved, fails with after "DatasetReader: '<its path>': ".
+  std::string SavedReadError(const Recording& recording) const {
+    const fs::path path = Save(recording);
+    const std::string where = "DatasetReader: '" + path.string() + "': ";
+    const std::string error = ReadError(path);
+    EXPECT_EQ(error.substr(0, where.size()), where);
+    return error.substr(std::min(where.size(), error.size()));
+  }
 };
 
 #define EXPECT_CONTAINS(text, part) \
@@ -240,10 +248,9 @@ TEST_F(DatasetReaderTest, Streams2000FramesInTimeOrderAndCanReadAgain) {
 TEST_F(DatasetReaderTest, RejectsAFileWithoutAnImuTopic) {
   Recording r = ValidRecording();
   r.channels.erase(r.ChannelId("/imu"));
-  const fs::path path = Save(r);
-  EXPECT_EQ(ReadError(path), "DatasetReader: '" + path.string() +
-                                 "': no channel on topic /imu: expected a channel with schema "
-                                 "sensor_msgs/msg/Imu (ros2msg) and cdr messages");
+  EXPECT_EQ(SavedReadError(r),
+            "no channel on topic /imu: expected a channel with schema "
+            "sensor_msgs/msg/Imu (ros2msg) and cdr messages");
 }
 
 TEST_F(DatasetReaderTest, RejectsATopicWithAnotherSchema) {
@@ -277,10 +284,9 @@ TEST_F(DatasetReaderTest, RejectsAFrameLackingOneMessage) {
 TEST_F(DatasetReaderTest, RejectsAHallArrayOf63Entries) {
   Recording r = ValidRecording();
   r.Edit<ros::HallReadings>("/whiskers/hall", 2, [](ros::HallReadings& h) { h.by_lsb.pop_back(); });
-  const fs::path path = Save(r);
-  EXPECT_EQ(ReadError(path), "DatasetReader: '" + path.string() +
-                                 "': by_lsb has 63 entries, at stamp 20000000 ns (topic "
-                                 "/whiskers/hall): expected 64");
+  EXPECT_EQ(SavedReadError(r),
+            "by_lsb has 63 entries, at stamp 20000000 ns (topic "
+            "/whiskers/hall): expected 64");
 }
 
 TEST_F(DatasetReaderTest, RejectsAStampThatGoesBack) {
@@ -329,19 +335,17 @@ TEST_F(DatasetReaderTest, RejectsANonFiniteValue) {
 TEST_F(DatasetReaderTest, RejectsAnMcapWithoutWhiskerbenchMetadata) {
   Recording r = ValidRecording();
   r.metadata.clear();
-  const fs::path path = Save(r);
-  EXPECT_EQ(ReadError(path), "DatasetReader: '" + path.string() +
-                                 "': no 'whiskerbench' metadata record: expected a whiskerbench "
-                                 "dataset written by DatasetWriter (docs/dataset.md)");
+  EXPECT_EQ(SavedReadError(r),
+            "no 'whiskerbench' metadata record: expected a whiskerbench "
+            "dataset written by DatasetWriter (docs/dataset.md)");
 }
 
 TEST_F(DatasetReaderTest, RejectsAnUnknownFormatVersion) {
   Recording r = ValidRecording();
   r.WhiskerbenchMetadata()["format_version"] = "2";
-  const fs::path path = Save(r);
-  EXPECT_EQ(ReadError(path), "DatasetReader: '" + path.string() +
-                                 "': metadata 'whiskerbench' key 'format_version' is '2': "
-                                 "expected 1 (the only format version this reader knows)");
+  EXPECT_EQ(SavedReadError(r),
+            "metadata 'whiskerbench' key 'format_version' is '2': "
+            "expected 1 (the only format version this reader knows)");
 }
 
 TEST_F(DatasetReaderTest, RejectsAMissingMetadataKey) {

@@ -12,24 +12,14 @@
 
 #include "common/file_util.h"
 #include "replay/replay_run.h"
-#include "simulator/simulation.h"
-#include "simulator/simulation_dataset.h"
+#include "tests/replay/line_recording.h"
 
 namespace wb {
 namespace {
 
 // The first 30 s of the line track: contacts with two boxes.
 const std::string& LineDataset() {
-  static const std::string path = [] {
-    const std::string p = ::testing::TempDir() + "/decoded_line.mcap";
-    SimulationOptions options;
-    options.track.name = "line";
-    options.max_duration_s = 30.0;
-    DatasetWriter writer(p, MakeDatasetInfo(options, "whiskerbench test"));
-    Simulate(options, [&](const SimFrame& frame) { writer.Write(frame); });
-    writer.Close();
-    return p;
-  }();
+  static const std::string path = RecordLineTrack("decoded_line.mcap", 30.0);
   return path;
 }
 

@@ -12,7 +12,7 @@
 #include <map>
 #include <sstream>
 
-#include "simulator/simulation_dataset.h"
+#include "tests/replay/line_recording.h"
 #include "io/trajectory.h"
 #include "simulator/simulation.h"
 #include "robot_model/tracks.h"
@@ -29,13 +29,7 @@ struct SimulatedDataset {
 const SimulatedDataset& LineDataset() {
   static const SimulatedDataset dataset = [] {
     SimulatedDataset d;
-    d.path = ::testing::TempDir() + "/replay_line.mcap";
-    SimulationOptions options;
-    options.track.name = "line";
-    options.max_duration_s = 40.0;
-    DatasetWriter writer(d.path, MakeDatasetInfo(options, "whiskerbench test"));
-    d.stats = Simulate(options, [&](const SimFrame& frame) { writer.Write(frame); });
-    writer.Close();
+    d.path = RecordLineTrack("replay_line.mcap", 40.0, &d.stats);
     return d;
   }();
   return dataset;

@@ -12,24 +12,14 @@
 #include <vector>
 
 #include "io/dataset_reader.h"
-#include "simulator/simulation.h"
-#include "simulator/simulation_dataset.h"
+#include "tests/replay/line_recording.h"
 
 namespace wb {
 namespace {
 
 // The first 3 s of the line track: the robot stands still for 2 s, then drives.
 const std::string& ShortDataset() {
-  static const std::string path = [] {
-    const std::string p = ::testing::TempDir() + "/sensor_front_end_line_3s.mcap";
-    SimulationOptions options;
-    options.track.name = "line";
-    options.max_duration_s = 3.0;
-    DatasetWriter writer(p, MakeDatasetInfo(options, "whiskerbench test"));
-    Simulate(options, [&](const SimFrame& frame) { writer.Write(frame); });
-    writer.Close();
-    return p;
-  }();
+  static const std::string path = RecordLineTrack("sensor_front_end_line_3s.mcap", 3.0);
   return path;
 }
 

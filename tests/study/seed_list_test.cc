@@ -6,16 +6,13 @@
 
 #include <stdexcept>
 
+#include "tests/common/broken_rule.h"
+
 namespace wb {
 namespace {
 
 std::string Refusal(const std::string& text) {
-  try {
-    ParseSeedList(text);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "accepted";
+  return InvalidArgumentOf([&] { ParseSeedList(text); });
 }
 
 TEST(SeedList, ARangeIncludesBothEnds) {

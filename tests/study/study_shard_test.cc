@@ -7,6 +7,8 @@
 
 #include <stdexcept>
 
+#include "tests/common/broken_rule.h"
+
 #include "study/study_options.h"
 #include "study/study_plan.h"
 
@@ -14,12 +16,7 @@ namespace wb {
 namespace {
 
 std::string Refusal(const std::string& text) {
-  try {
-    ParseStudyShard(text);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "accepted";
+  return InvalidArgumentOf([&] { ParseStudyShard(text); });
 }
 
 TEST(StudyShard, IsWrittenKOfN) {

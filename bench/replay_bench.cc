@@ -1,4 +1,4 @@
-// A study cell's costs on the 1-loop circle recording (seed 1, 100 Hz): reading
+// A study cell's costs on the 3-loop circle recording (seed 1, 27 925 frames): reading
 // the file, the sensor front end for all 64 units (decode, calibrate, invert,
 // health checks: what a study does once per recording), and one phase-1 cell
 // replayed from that decoding (S2, core: mask, estimator, metrics, outputs).
@@ -22,11 +22,11 @@ namespace {
 // Simulated once per process, into the temporary folder.
 const std::string& CircleRecording() {
   static const std::string path = [] {
-    const std::string p = "/tmp/whiskerbench_bench_circle_1loop.mcap";
+    const std::string p = "/tmp/whiskerbench_bench_circle_3loops.mcap";
     wb::SimulationOptions options;
     options.seed = 1;
     options.track.name = "circle";
-    options.track.loops = 1;
+    options.track.loops = 3;
     wb::DatasetWriter writer(p, wb::MakeDatasetInfo(options, "whiskerbench bench"));
     wb::Simulate(options, [&](const wb::SimFrame& frame) { writer.Write(frame); });
     writer.Close();

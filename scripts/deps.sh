@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(build-essential cmake pkg-config libbullet-dev libeigen3-dev libcli11-dev nlohmann-json3-dev
           libssl-dev zlib1g-dev libzstd-dev liblz4-dev libgtest-dev libbenchmark-dev
-          libpcl-dev libceres-dev libosmesa6-dev libpng-dev)
+          libboost-dev libpcl-dev libceres-dev libosmesa6-dev libpng-dev)
 # --tests: also what the test suite's independent checks use (npm MCAP/CDR
 # readers on Node.js, numpy for the metrics cross-check) and the engines the
 # distributed tests shard a study on (GNU parallel; Slurm with munge).

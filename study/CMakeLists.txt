@@ -18,6 +18,7 @@ add_library(wb_study
   report_format.cc
   run_summary.cc
   seed_list.cc
+  seed_statistics.cc
   study_options.cc
   study_pictures.cc
   study_plan.cc

@@ -1,5 +1,7 @@
 #include "study/study_report.h"
 
+#include "study/seed_statistics.h"
+
 #include <optional>
 #include <sstream>
 #include <vector>
@@ -280,11 +282,29 @@ void RankingSections(std::ostringstream& md, const StudyPlan& plan, const StudyR
   }
 }
 
+// Per track and estimator, and per estimator over every track: the mean over
+// the configurations of each seed, over the seeds (seed_statistics.h).
+void SeedTable(std::ostringstream& md, const StudyPlan& plan, const std::vector<StudyRunRecord>& runs) {
+  md << "\n## Over the " << plan.seeds.size()
+     << " seeds: difference to odometry, mean with its 95 % confidence interval (Student's t)\n\n"
+        "| faults | track | estimator | mean [%] | 95 % interval [%] | std. dev. [%] | worst seed [%] | runs "
+        "better than odometry |\n|---|---|---|---|---|---|---|---|\n";
+  for (const SeedStatistics& s : StatisticsOverSeeds(plan, runs)) {
+    if (!s.config.empty()) continue;
+    const MeanWithInterval& d = s.difference_pct;
+    md << "| " << s.faults << " | " << (s.track.empty() ? "all" : s.track) << " | " << s.estimator << " | "
+       << Pct(d.mean) << " | " << Pct(d.ci95_low) << " to " << Pct(d.ci95_high) << " | " << Fixed(d.stddev, 1)
+       << " | " << Pct(s.worst_difference_pct) << " (seed " << s.worst_seed << ") | " << s.runs_better_than_odometry
+       << " of " << s.runs << " |\n";
+  }
+}
+
 }  // namespace
 
 std::string ReportMarkdown(const StudyPlan& plan, const StudyResult& result, bool pictures) {
   std::ostringstream md;
   ReportHead(md, plan, result);
+  if (plan.seeds.size() >= 2) SeedTable(md, plan, result.runs);
   if (plan.phase == StudyPhase::kFaults) {
     md << "\n## Sensor faults: final-loop RMSE per case\n\n";
     FaultTable(md, plan, result.runs);

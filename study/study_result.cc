@@ -1,5 +1,7 @@
 #include "study/study_result.h"
 
+#include "study/seed_statistics.h"
+
 #include "whiskerbench/version.h"
 
 namespace wb {
@@ -31,6 +33,8 @@ nlohmann::json StudyJson(const StudyOptions& options, const StudyPlan& plan, con
   study["runs"] = nlohmann::json::array();
   for (const StudyRunRecord& run : result.runs) study["runs"].push_back(ToJson(run));
   if (plan.phase == StudyPhase::kPhase1 || plan.phase == StudyPhase::kPhase2) study["ranking"] = ToJson(result.ranking);
+  study["summary"] = nlohmann::json::array();
+  for (const SeedStatistics& s : StatisticsOverSeeds(plan, result.runs)) study["summary"].push_back(ToJson(s));
   return study;
 }
 

@@ -6,12 +6,17 @@
 
 namespace wb {
 
-ReplayOptions CellReplayOptions(const StudyOptions& options, const StudyPlan& plan, const StudyCell& cell) {
+ReplayOptions FaultCaseReplayOptions(const StudyOptions& options, const StudyPlan& plan, size_t fault_case) {
   ReplayOptions replay = options.replay;
+  replay.faults = plan.fault_cases[fault_case].replay_faults;
+  return replay;
+}
+
+ReplayOptions CellReplayOptions(const StudyOptions& options, const StudyPlan& plan, const StudyCell& cell) {
+  ReplayOptions replay = FaultCaseReplayOptions(options, plan, cell.fault_case);
   replay.configuration = cell.configuration;
   replay.estimator = cell.estimator;
   if (cell.estimator == "odometry") replay.estimator_parameters = nlohmann::json::object();
-  replay.faults = plan.fault_cases[cell.fault_case].replay_faults;
   return replay;
 }
 

@@ -15,8 +15,12 @@
 
 namespace wb {
 
-// The replay options of one cell: the study's, with the cell's configuration,
-// estimator and injected faults.
+// The study's replay options with one fault case's injected faults: what the
+// sensor front end of that case's cells runs with.
+ReplayOptions FaultCaseReplayOptions(const StudyOptions& options, const StudyPlan& plan, size_t fault_case);
+
+// The replay options of one cell: its fault case's, with the cell's
+// configuration and estimator.
 ReplayOptions CellReplayOptions(const StudyOptions& options, const StudyPlan& plan, const StudyCell& cell);
 
 // What makes a replay's result reusable: the same recording, replay options

@@ -71,8 +71,8 @@ std::vector<StudyRunRecord> ReplayCells(const StudyOptions& options, const Study
   if (on_progress && reused > 0) on_progress(done, total, reused);
   const WhiskerMask units = PlanUnits(plan);
   DecodedRecordings decoded(uses, [&](const DecodedRecordings::Key& key) {
-    const ReplayOptions front_end = CellReplayOptions(options, plan, {"", 0, "", "", key.second, ""});
-    return DecodeRecording(dataset_paths.at(key.first), dataset_sha256.at(key.first), units, front_end);
+    return DecodeRecording(dataset_paths.at(key.first), dataset_sha256.at(key.first), units,
+                           FaultCaseReplayOptions(options, plan, key.second));
   });
   std::mutex mutex;
   internal::ParallelFor(pending.size(), options.jobs, [&](size_t j) {

@@ -47,6 +47,9 @@ void RunCalibrationStudyCommand(StudyArgs& args) {
   CalibrationStudyOptions options;
   options.seed = given.seed;
   if (given.configurations.size() > 1) throw std::invalid_argument("the calibration study runs one configuration");
+  if (!args.seeds.empty() || !args.shard.empty()) {
+    throw std::invalid_argument("the calibration study runs one seed (--seed) in one process: no --seeds or --shard");
+  }
   if (!given.configurations.empty()) options.configuration = given.configurations.front();
   ParseWhiskerConfiguration(options.configuration);  // a bad name fails before any simulation
   if (!given.tracks.empty()) options.tracks = given.tracks;

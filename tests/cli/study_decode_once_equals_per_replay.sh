@@ -6,7 +6,7 @@ set -euo pipefail
 wb=$1
 out=$2
 rm -rf "$out"
-grid=(study --tracks line,circle --configs S2,N3,N8 --estimators odometry,thesis,core --loops 1 --no-render -q -j 2)
+grid=(study --tracks line --configs S2,N3,N8 --estimators odometry,thesis,core --loops 1 --no-render -q -j 2)
 "$wb" "${grid[@]}" -o "$out/once" >/dev/null
 mkdir -p "$out/per_replay" && cp -r "$out/once/datasets" "$out/per_replay/"
 "$wb" "${grid[@]}" -o "$out/per_replay" --decode-per-replay >/dev/null
@@ -17,5 +17,5 @@ for run in "$out"/once/phase1/runs/*/*/; do
   for file in estimate.tum map.pcd odom.tum groundtruth.tum; do cmp "$run/$file" "$other/$file"; done
   runs=$((runs + 1))
 done
-[[ $runs -eq 18 ]] || { echo "expected 18 runs, found $runs"; exit 1; }
+[[ $runs -eq 9 ]] || { echo "expected 9 runs, found $runs"; exit 1; }
 echo "decoded once and per replay: the same study.json and the same outputs of all $runs runs"

@@ -9,6 +9,20 @@
 namespace wb {
 namespace {
 
+// Exactly (the plan's text form rounds start times to the millisecond).
+bool SameFaults(const SensorFaultPlan& a, const SensorFaultPlan& b) {
+  if (a.faults.size() != b.faults.size() || a.dropped_frame_fraction != b.dropped_frame_fraction || a.seed != b.seed) {
+    return false;
+  }
+  for (size_t i = 0; i < a.faults.size(); ++i) {
+    const SensorFault &fa = a.faults[i], &fb = b.faults[i];
+    if (fa.kind != fb.kind || fa.target != fb.target || fa.start_s != fb.start_s || fa.drift_per_s != fb.drift_per_s) {
+      return false;
+    }
+  }
+  return true;
+}
+
 // Everything of the front end's options a decoded frame depends on.
 bool SameFrontEnd(const ReplayOptions& a, const ReplayOptions& b) {
   const WhiskerInverseOptions &ia = a.inverse, &ib = b.inverse;
@@ -16,7 +30,7 @@ bool SameFrontEnd(const ReplayOptions& a, const ReplayOptions& b) {
          ia.max_iterations == ib.max_iterations && ia.step_tolerance_rad == ib.step_tolerance_rad &&
          ia.jacobian_step_rad == ib.jacobian_step_rad && ia.max_inclination_rad == ib.max_inclination_rad &&
          ia.contact_threshold_sigmas == ib.contact_threshold_sigmas &&
-         SensorFaultPlanSpec(a.faults) == SensorFaultPlanSpec(b.faults) && a.faults.seed == b.faults.seed;
+         SameFaults(a.faults, b.faults);
 }
 
 bool Enabled(const WhiskerMask& mask, int whisker) { return mask.test(static_cast<size_t>(whisker)); }

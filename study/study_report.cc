@@ -1,6 +1,5 @@
 #include "study/study_report.h"
 
-#include "study/seed_statistics.h"
 
 #include <optional>
 #include <sstream>
@@ -284,12 +283,12 @@ void RankingSections(std::ostringstream& md, const StudyPlan& plan, const StudyR
 
 // Per track and estimator, and per estimator over every track: the mean over
 // the configurations of each seed, over the seeds (seed_statistics.h).
-void SeedTable(std::ostringstream& md, const StudyPlan& plan, const std::vector<StudyRunRecord>& runs) {
+void SeedTable(std::ostringstream& md, const StudyPlan& plan, const std::vector<SeedStatistics>& statistics) {
   md << "\n## Over the " << plan.seeds.size()
      << " seeds: difference to odometry, mean with its 95 % confidence interval (Student's t)\n\n"
         "| faults | track | estimator | mean [%] | 95 % interval [%] | std. dev. [%] | worst seed [%] | runs "
         "better than odometry |\n|---|---|---|---|---|---|---|---|\n";
-  for (const SeedStatistics& s : StatisticsOverSeeds(plan, runs)) {
+  for (const SeedStatistics& s : statistics) {
     if (!s.config.empty()) continue;
     const MeanWithInterval& d = s.difference_pct;
     md << "| " << s.faults << " | " << (s.track.empty() ? "all" : s.track) << " | " << s.estimator << " | "
@@ -304,7 +303,7 @@ void SeedTable(std::ostringstream& md, const StudyPlan& plan, const std::vector<
 std::string ReportMarkdown(const StudyPlan& plan, const StudyResult& result, bool pictures) {
   std::ostringstream md;
   ReportHead(md, plan, result);
-  if (plan.seeds.size() >= 2) SeedTable(md, plan, result.runs);
+  if (plan.seeds.size() >= 2) SeedTable(md, plan, result.seed_statistics);
   if (plan.phase == StudyPhase::kFaults) {
     md << "\n## Sensor faults: final-loop RMSE per case\n\n";
     FaultTable(md, plan, result.runs);

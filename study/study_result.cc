@@ -1,6 +1,5 @@
 #include "study/study_result.h"
 
-#include "study/seed_statistics.h"
 
 #include "whiskerbench/version.h"
 
@@ -34,7 +33,7 @@ nlohmann::json StudyJson(const StudyOptions& options, const StudyPlan& plan, con
   for (const StudyRunRecord& run : result.runs) study["runs"].push_back(ToJson(run));
   if (plan.phase == StudyPhase::kPhase1 || plan.phase == StudyPhase::kPhase2) study["ranking"] = ToJson(result.ranking);
   study["summary"] = nlohmann::json::array();
-  for (const SeedStatistics& s : StatisticsOverSeeds(plan, result.runs)) study["summary"].push_back(ToJson(s));
+  for (const SeedStatistics& s : result.seed_statistics) study["summary"].push_back(ToJson(s));
   return study;
 }
 

@@ -11,6 +11,7 @@
 
 #include "study/dataset_key.h"
 #include "study/ranking.h"
+#include "study/seed_statistics.h"
 #include "study/study_options.h"
 #include "study/study_plan.h"
 #include "study/study_record.h"
@@ -22,6 +23,8 @@ struct StudyResult {
   std::map<DatasetKey, std::string> dataset_sha256;  // of every recording of the plan
   // Phases 1 and 2: by the ranking estimator's difference; empty otherwise.
   std::vector<RankedConfiguration> ranking;
+  // Over the seeds, per cell, track and estimator (seed_statistics.h).
+  std::vector<SeedStatistics> seed_statistics;
 };
 
 // The content of study.json.

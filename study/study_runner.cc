@@ -49,7 +49,7 @@ std::vector<StudyRunRecord> ReplayCells(const StudyOptions& options, const Study
   const std::string phase_dir = options.output_dir + "/" + StudyPhaseName(plan.phase);
   const std::vector<StudyCell> cells = StudyCells(plan);
   const int total = static_cast<int>(range.second - range.first);
-  std::vector<StudyRunRecord> results(cells.size());
+  std::vector<StudyRunRecord> results(range.second - range.first);  // cell i in slot i - range.first
   std::vector<PendingCell> pending;
   std::map<DecodedRecordings::Key, int> uses;
   int done = 0, reused = 0;
@@ -60,7 +60,7 @@ std::vector<StudyRunRecord> ReplayCells(const StudyOptions& options, const Study
     const std::optional<nlohmann::json> previous =
         options.reuse_results ? CachedResult(p.run_dir, p.key) : std::nullopt;
     if (previous) {
-      results[i] = StudyRunRecordOfResult(cells[i], plan.loops, *previous);
+      results[i - range.first] = StudyRunRecordOfResult(cells[i], plan.loops, *previous);
       ++done;
       ++reused;
       continue;
@@ -81,14 +81,13 @@ std::vector<StudyRunRecord> ReplayCells(const StudyOptions& options, const Study
                                     ? RunReplay(*decoded.Acquire(p.recording), p.replay, p.run_dir)
                                     : RunReplay(dataset_paths.at(p.recording.first), p.replay, p.run_dir);
     if (options.decode_once) decoded.Release(p.recording);
-    results[p.index] = StudyRunRecordOfResult(cells[p.index], plan.loops, ToJson(result.run));
+    results[p.index - range.first] = StudyRunRecordOfResult(cells[p.index], plan.loops, ToJson(result.run));
     WriteFileAtomically(p.run_dir + "/cell.json", p.key.dump(2) + "\n");
     std::lock_guard<std::mutex> lock(mutex);
     ++done;
     if (on_progress) on_progress(done, total, reused);
   });
-  return std::vector<StudyRunRecord>(results.begin() + static_cast<std::ptrdiff_t>(range.first),
-                                     results.begin() + static_cast<std::ptrdiff_t>(range.second));
+  return results;
 }
 
 // What shard K of N did, for merge (study_merge.h).
@@ -129,6 +128,7 @@ void WriteStudyOutputs(const StudyOptions& options, const StudyPlan& plan, Study
   if (plan.phase == StudyPhase::kPhase1 || plan.phase == StudyPhase::kPhase2) {
     result.ranking = RankConfigurations(plan, result.runs, plan.ranking_estimator, RankingKey::kDifference);
   }
+  result.seed_statistics = StatisticsOverSeeds(plan, result.runs);
   WriteFileAtomically(phase_dir + "/study.json", StudyJson(options, plan, result).dump(2) + "\n");
   if (options.render) RenderPictures(plan, result, phase_dir);
   WriteFileAtomically(phase_dir + "/report.md", ReportMarkdown(plan, result, options.render));

@@ -39,7 +39,8 @@ StudyResult RunStudy(const StudyOptions& options, const StudyPlan& plan,
 std::vector<DatasetKey> ShardDatasets(const StudyPlan& plan, const StudyShard& shard);
 
 // study.json, the pictures and report.md of a whole study in
-// <output_dir>/<phase>/, with the ranking of phases 1 and 2 filled in.
+// <output_dir>/<phase>/, with the ranking of phases 1 and 2 and the
+// statistics over the seeds filled in.
 void WriteStudyOutputs(const StudyOptions& options, const StudyPlan& plan, StudyResult& result);
 
 }  // namespace wb

@@ -89,7 +89,13 @@ void AddReplayCommand(CLI::App& app) {
       ->required();
   cmd->add_option("--config", args->options.configuration, "Whisker configuration: N1..N8, S1..S8, custom:<list>")
       ->capture_default_str();
-  cmd->add_option("--slam", args->options.estimator, "Estimator: odometry, thesis or core")
+  cmd->add_option("--slam", args->options.estimator,
+                  "Estimator: odometry, thesis, core, or exec:COMMAND for a program that speaks the bench's line "
+                  "protocol (docs/external_estimators.md)")
+      ->capture_default_str();
+  cmd->add_option("--exec-timeout", args->options.exec_reply_timeout_s,
+                  "Seconds an external estimator may take to answer one line before it is stopped")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--slam-params", args->estimator_parameters,
                   "Overrides of the estimator's parameters: a JSON object, inline or in a file");

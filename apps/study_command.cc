@@ -9,6 +9,7 @@
 #include "robot_model/whisker_configurations.h"
 #include "study/calibration_study.h"
 #include "study/dataset_cache.h"
+#include "study/estimator_names.h"
 #include "study/run_summary.h"
 #include "study/study_plan.h"
 #include "study/seed_list.h"
@@ -26,6 +27,7 @@ struct StudyArgs {
   std::vector<std::string> places;  // calibration phase
   std::string seeds;                 // seed_list.h
   std::string shard;                 // "K/N"
+  std::string estimators;            // estimator_names.h
   bool resimulate = false;
   bool quiet = false;
 };
@@ -99,6 +101,7 @@ void RunStudyCommand(StudyArgs& args) {
     options.replay.estimator_parameters = ReadJsonObjectArgument(args.estimator_parameters, "--slam-params");
   }
   if (!args.seeds.empty()) options.seeds = ParseSeedList(args.seeds);
+  if (!args.estimators.empty()) options.estimators = ParseEstimatorList(args.estimators);
   if (!args.shard.empty()) options.shard = ParseStudyShard(args.shard);
   const StudyPlan plan = PlanStudy(options);  // a bad grid fails before any simulation
   const auto start = std::chrono::steady_clock::now();
@@ -164,8 +167,12 @@ void AddStudyCommand(CLI::App& app) {
       ->delimiter(',');
   cmd->add_option("--places", args->places, "Calibration phase: places to calibrate at (default: all eight)")
       ->delimiter(',');
-  cmd->add_option("--estimators", args->options.estimators, "Estimators to compare: odometry, thesis, core")
-      ->delimiter(',')
+  cmd->add_option("--estimators", args->estimators,
+                  "Estimators to compare, separated by commas: odometry, thesis, core, exec:COMMAND (an external "
+                  "estimator, docs/external_estimators.md) (default: odometry,thesis,core)");
+  cmd->add_option("--exec-timeout", args->options.replay.exec_reply_timeout_s,
+                  "Seconds an external estimator may take to answer one line before it is stopped")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--loops", args->options.loops, "Loops per track (default: 3; final: 5)");
   cmd->add_option("--seeds", args->seeds,

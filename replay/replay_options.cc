@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "common/fields.h"
+#include "common/option_rules.h"
 
 namespace wb {
 
@@ -14,6 +15,7 @@ bool ReplayOptions::IsValid(std::string* why) const {
                  "map_voxel_size_m must be a positive finite number, got " + voxel.str(), why) &&
          Require(zeroing_frames >= 1,
                  "zeroing_frames must be at least 1, got " + std::to_string(zeroing_frames), why) &&
+         RequirePositive(exec_reply_timeout_s, "exec_reply_timeout_s", why) &&
          Require(estimator_parameters.is_object(),
                  "estimator_parameters must be a JSON object, got " + estimator_parameters.dump(),
                  why);

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "slam/estimator.h"
 #include "whisker_model/sensor_faults.h"
 #include "whisker_model/whisker_inverse.h"
 
@@ -14,8 +15,10 @@ namespace wb {
 
 struct ReplayOptions {
   std::string configuration = "S2";  // N1..N8, S1..S8 or custom:<list>
-  std::string estimator = "odometry";  // odometry, thesis or core (MakeEstimator)
+  std::string estimator = "odometry";  // odometry, thesis, core or exec:COMMAND (MakeEstimator)
   nlohmann::json estimator_parameters = nlohmann::json::object();  // overrides of its options by name
+  // How long an external estimator may take to answer one line (replay --exec-timeout).
+  double exec_reply_timeout_s = kDefaultExternalReplyTimeout_s;
   double map_voxel_size_m = 0.01;  // one map point per 1 cm voxel (docs/replay.md)
   // Rest readings averaged for zeroing (RM3 BiasNoiseSamples: 10, [rm3-ros: pathfinder_parameters.yaml]);
   // every dataset starts with the robot standing still for 2 s.

@@ -124,6 +124,18 @@ class DecodedSource : public FrameSource {
   RecordSpool<double> tip_errors_m_{"tip errors"};
 };
 
+// What the estimator is told before the first frame.
+EstimatorSession SessionOf(const DatasetHeader& header, const ReplayOptions& options, const WhiskerMask& mask) {
+  EstimatorSession session;
+  session.configuration = options.configuration;
+  session.frame_rate_hz = header.sensor_rate_hz;
+  for (int w : EnabledWhiskers(mask)) {
+    const WhiskerMount& mount = header.mounts[static_cast<size_t>(w)];
+    session.whiskers.push_back({w, mount.T_robot_whisker, mount.mast_length_m});
+  }
+  return session;
+}
+
 // The estimator over every frame of `source`, scored and written to output_dir.
 ReplayResult Replay(FrameSource& source, const ReplayOptions& options, const WhiskerMask& mask, Estimator& estimator,
                     const std::string& output_dir, const std::function<void(double)>& on_progress) {
@@ -140,7 +152,9 @@ ReplayResult Replay(FrameSource& source, const ReplayOptions& options, const Whi
     last_stamp_ns = input.stamp_ns;
     if (on_progress && input.stamp_ns % 1000000000 == 0) on_progress(input.stamp_ns * 1e-9 / track.duration_s());
   };
+  estimator.Begin(SessionOf(source.header(), options, mask));
   const uint64_t frames = source.ForEachFrame(process);
+  estimator.Finish();
   if (frames < static_cast<uint64_t>(options.zeroing_frames)) {
     throw std::runtime_error("dataset '" + source.dataset_path() + "' has " + std::to_string(frames) +
                              " frames; a replay needs at least " + std::to_string(options.zeroing_frames));
@@ -173,7 +187,8 @@ ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& opt
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("replay: " + why);
   const WhiskerMask mask = ParseWhiskerConfiguration(options.configuration);
-  std::unique_ptr<Estimator> estimator = MakeEstimator(options.estimator, options.map_voxel_size_m, options.estimator_parameters);
+  std::unique_ptr<Estimator> estimator = MakeEstimator(options.estimator, options.map_voxel_size_m, options.estimator_parameters,
+                                                          options.exec_reply_timeout_s);
   RecordingSource source(dataset_path, mask, options);
   MakeDirectories(output_dir);
   return Replay(source, options, mask, *estimator, output_dir, on_progress);
@@ -186,7 +201,8 @@ ReplayResult RunReplay(const DecodedRecording& decoded, const ReplayOptions& opt
   const WhiskerMask mask = ParseWhiskerConfiguration(options.configuration);
   why = WhyNotReplayable(decoded, options, mask);
   if (!why.empty()) throw std::invalid_argument("replay of decoded '" + decoded.dataset_path + "': " + why);
-  std::unique_ptr<Estimator> estimator = MakeEstimator(options.estimator, options.map_voxel_size_m, options.estimator_parameters);
+  std::unique_ptr<Estimator> estimator = MakeEstimator(options.estimator, options.map_voxel_size_m, options.estimator_parameters,
+                                                          options.exec_reply_timeout_s);
   DecodedSource source(decoded, mask);
   MakeDirectories(output_dir);
   return Replay(source, options, mask, *estimator, output_dir, on_progress);

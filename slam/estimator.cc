@@ -4,6 +4,7 @@
 
 #include "common/fields.h"
 #include "slam/core/core_estimator.h"
+#include "slam/external/external_estimator.h"
 #include "slam/thesis/thesis_estimator.h"
 
 namespace wb {
@@ -11,7 +12,7 @@ namespace wb {
 namespace {
 
 [[noreturn]] void ThrowUnknown(const std::string& name) {
-  throw std::invalid_argument("unknown estimator '" + name + "': expected odometry, thesis or core");
+  throw std::invalid_argument("unknown estimator '" + name + "': expected odometry, thesis, core or exec:COMMAND");
 }
 
 // The estimator's options, defaults replaced by 'overrides', from its typed factory.
@@ -26,9 +27,18 @@ std::unique_ptr<Estimator> FromJson(const std::string& name, double voxel_size_m
 
 }  // namespace
 
+bool IsExternalEstimator(const std::string& name) { return name.rfind(kExternalEstimatorPrefix, 0) == 0; }
+
 std::unique_ptr<Estimator> MakeEstimator(const std::string& name, double voxel_size_m,
-                                         const nlohmann::json& overrides) {
+                                         const nlohmann::json& overrides, double reply_timeout_s) {
   if (!overrides.is_object()) throw std::invalid_argument("estimator parameters must be a JSON object");
+  if (IsExternalEstimator(name)) {
+    ExternalEstimatorOptions options;
+    options.command = name.substr(std::string(kExternalEstimatorPrefix).size());
+    options.reply_timeout_s = reply_timeout_s;
+    options.parameters = overrides;
+    return MakeExternalEstimator(options, voxel_size_m);
+  }
   if (name == "odometry") {
     if (!overrides.empty()) {
       throw std::invalid_argument("estimator 'odometry' has no parameters; got '" + overrides.dump() + "'");
@@ -41,7 +51,7 @@ std::unique_ptr<Estimator> MakeEstimator(const std::string& name, double voxel_s
 }
 
 std::vector<FieldDescription> EstimatorParameterList(const std::string& estimator) {
-  if (estimator == "odometry") return {};
+  if (estimator == "odometry" || IsExternalEstimator(estimator)) return {};
   if (estimator == "core") return ListFields(CoreOptions{});
   if (estimator == "thesis") return ListFields(ThesisOptions{});
   ThrowUnknown(estimator);

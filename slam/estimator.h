@@ -47,14 +47,34 @@ struct EstimatorFrame {
   std::vector<NormalisedReading> readings;  // in whisker order; place recognition (place_recognition.h) uses them
 };
 
+// A whisker the run enables, where it sits on the robot.
+struct EnabledWhisker {
+  int whisker = 0;  // array * 8 + column (whisker_model/whisker_layout.h)
+  // Hinge pivot frame in the robot frame: z along the mast at rest, towards the tip.
+  Eigen::Isometry3d T_robot_whisker = Eigen::Isometry3d::Identity();
+  double mast_length_m = 0.0;
+};
+
+// What an estimator is told before the first frame. The built-in estimators
+// need none of it; an external one (external/) passes it on to its program.
+struct EstimatorSession {
+  std::string configuration;  // N1..S8 or custom:<list>
+  std::vector<EnabledWhisker> whiskers;  // in whisker order
+  double frame_rate_hz = 0.0;  // of EstimatorFrame (the dataset's sensor rate)
+};
+
 class Estimator {
  public:
   virtual ~Estimator() = default;
   virtual std::string name() const = 0;
+  // Called once before the first frame.
+  virtual void Begin(const EstimatorSession&) {}
   // Consumes one frame and returns the current pose estimate T_world_robot
   // (world = odometry frame at the start, which is the ground-truth frame at
   // the start of every dataset).
   virtual Eigen::Isometry3d Process(const EstimatorFrame& frame) = 0;
+  // Called once after the last frame, before the results below are asked for.
+  virtual void Finish() {}
   // The map so far: contact points in the world frame.
   virtual std::vector<Eigen::Vector3d> Map() const = 0;
   // Visits the optimised pose T_world_robot of every frame processed so far,
@@ -78,13 +98,26 @@ class Estimator {
 // baseline every SLAM must beat.
 std::unique_ptr<Estimator> MakeOdometryEstimator(double voxel_size_m);
 
-// "odometry", "core" (core/core_estimator.h) or "thesis" (thesis/thesis_estimator.h);
-// `overrides` replaces parameters of the estimator's options by name (a JSON
-// object). Throws std::invalid_argument for an unknown estimator, for an
-// override the estimator does not have and for options that are not valid.
-// The typed factories beside it (MakeCoreEstimator, MakeThesisEstimator) take the options themselves.
+// An external estimator's name: this prefix, then the command that runs it.
+inline constexpr char kExternalEstimatorPrefix[] = "exec:";
+bool IsExternalEstimator(const std::string& name);
+
+// How long the bench waits for an external estimator's answer to one line
+// before it stops the program: generous, because a prototype in an
+// interpreted language may run a registration on one frame (docs/external_estimators.md).
+inline constexpr double kDefaultExternalReplyTimeout_s = 60.0;
+
+// "odometry", "core" (core/core_estimator.h), "thesis" (thesis/thesis_estimator.h)
+// or "exec:COMMAND" (external/external_estimator.h, which waits at most
+// `reply_timeout_s` for each answer of the program); `overrides` replaces
+// parameters of the estimator's options by name (a JSON object; an external
+// estimator's program gets them in its header). Throws std::invalid_argument for
+// an unknown estimator, for an override the estimator does not have and for
+// options that are not valid. The typed factories beside it
+// (MakeCoreEstimator, MakeThesisEstimator, MakeExternalEstimator) take the options themselves.
 std::unique_ptr<Estimator> MakeEstimator(const std::string& name, double voxel_size_m,
-                                         const nlohmann::json& overrides = nlohmann::json::object());
+                                         const nlohmann::json& overrides = nlohmann::json::object(),
+                                         double reply_timeout_s = kDefaultExternalReplyTimeout_s);
 
 // Every parameter of the estimator, as `overrides` names it: type, default
 // and what it is ("odometry" has none). Throws std::invalid_argument for an

@@ -11,6 +11,7 @@ add_library(wb_study
   cell_cache.cc
   dataset_cache.cc
   dataset_key.cc
+  estimator_names.cc
   decoded_recordings.cc
   place_calibration.cc
   place_calibration_outputs.cc

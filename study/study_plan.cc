@@ -10,6 +10,7 @@
 #include "robot_model/tracks.h"
 #include "robot_model/whisker_configurations.h"
 #include "slam/estimator.h"
+#include "study/estimator_names.h"
 
 namespace wb {
 
@@ -184,7 +185,7 @@ std::vector<StudyCell> StudyCells(const StudyPlan& plan) {
 }
 
 std::string RunFolder(const StudyCell& c) {
-  std::string folder = "runs/" + c.track + "/" + c.configuration + "_" + c.estimator + "_seed" + std::to_string(c.seed);
+  std::string folder = "runs/" + c.track + "/" + c.configuration + "_" + EstimatorFolderName(c.estimator) + "_seed" + std::to_string(c.seed);
   if (c.fault_name != "none") {
     folder += "_faults_";
     for (char ch : c.fault_name) folder += ch == ' ' ? '_' : ch;

@@ -57,8 +57,9 @@ std::vector<StudyRunRecord> ReplayCells(const StudyOptions& options, const Study
     PendingCell p{i, CellReplayOptions(options, plan, cells[i]), {CellDataset(plan, cells[i]), cells[i].fault_case},
                   phase_dir + "/" + RunFolder(cells[i]), {}};
     p.key = CellKey(p.replay, dataset_sha256.at(p.recording.first));
-    const std::optional<nlohmann::json> previous =
-        options.reuse_results ? CachedResult(p.run_dir, p.key) : std::nullopt;
+    // An external program may have changed since its cell ran, and the bench cannot tell: it always runs again.
+    const bool reusable = options.reuse_results && !IsExternalEstimator(cells[i].estimator);
+    const std::optional<nlohmann::json> previous = reusable ? CachedResult(p.run_dir, p.key) : std::nullopt;
     if (previous) {
       results[i - range.first] = StudyRunRecordOfResult(cells[i], plan.loops, *previous);
       ++done;

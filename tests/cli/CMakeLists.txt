@@ -98,6 +98,6 @@ add_test(NAME cli.estimators_lists_the_core_parameters_with_defaults_from_its_op
 set_tests_properties(cli.estimators_lists_the_core_parameters_with_defaults_from_its_options PROPERTIES LABELS unit
                      PASS_REGULAR_EXPRESSION "heading_drift_min_span_s +number +60")
 add_test(NAME cli.estimators_rejects_an_unknown_estimator
-         COMMAND ${expect_failure} "unknown estimator 'foo': expected odometry, thesis or core"
+         COMMAND ${expect_failure} "unknown estimator 'foo': expected odometry, thesis, core or exec:COMMAND"
                  $<TARGET_FILE:whiskerbench> estimators foo)
 set_tests_properties(cli.estimators_rejects_an_unknown_estimator PROPERTIES LABELS unit)

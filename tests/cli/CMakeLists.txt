@@ -101,3 +101,11 @@ add_test(NAME cli.estimators_rejects_an_unknown_estimator
          COMMAND ${expect_failure} "unknown estimator 'foo': expected odometry, thesis, core or exec:COMMAND"
                  $<TARGET_FILE:whiskerbench> estimators foo)
 set_tests_properties(cli.estimators_rejects_an_unknown_estimator PROPERTIES LABELS unit)
+
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME cli.replay_with_a_broken_external_estimator_fails_naming_the_frame_and_keeps_no_result
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/broken_external_estimator_leaves_no_result.sh $<TARGET_FILE:whiskerbench>
+                 ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/slam/external/misbehaving_estimator.py ${simulated}
+                 ${CMAKE_CURRENT_BINARY_DIR}/broken_external)
+set_tests_properties(cli.replay_with_a_broken_external_estimator_fails_naming_the_frame_and_keeps_no_result
+                     PROPERTIES FIXTURES_REQUIRED simulated_dataset LABELS integration)

@@ -1,6 +1,8 @@
 wb_add_test_program(slam_tests
   SOURCES
     estimator_parameters_test.cc
+    external/external_estimator_test.cc
+    external/external_protocol_test.cc
     core/core_estimator_test.cc
     core/core_options_test.cc
     core/heading_drift_tracker_test.cc
@@ -21,3 +23,9 @@ wb_add_test_program(slam_tests
     thesis/thesis_options_test.cc
   LIBS wb_slam
 )
+
+# The external estimator's tests talk to tests/slam/external/misbehaving_estimator.py,
+# which needs only the standard library (scripts/deps.sh --tests installs python3).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+target_compile_definitions(slam_tests PRIVATE WB_TEST_PYTHON3="${Python3_EXECUTABLE}"
+                           WB_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/external")

@@ -3,15 +3,6 @@
 namespace wb {
 namespace {
 
-nlohmann::json ThesisErrorsJson(const ThesisErrors& e) {
-  return {{"rmse_m", e.rmse_m}, {"centralized_rmse_m", e.centralized_rmse_m}, {"count", e.count}};
-}
-
-nlohmann::json StatsJson(const ErrorStatistics& s) {
-  return {{"rmse_m", s.rmse_m}, {"mean_m", s.mean_m}, {"median_m", s.median_m}, {"std_m", s.std_m},
-          {"min_m", s.min_m},   {"max_m", s.max_m},   {"count", s.count}};
-}
-
 nlohmann::json DatasetJson(const DatasetProvenance& d) {
   return {{"path", d.path},   {"sha256", d.sha256},   {"seed", d.seed},
           {"track", d.track}, {"loops", d.loops},     {"library", d.library},
@@ -24,10 +15,10 @@ nlohmann::json PerLoopJson(const std::vector<LoopScore>& per_loop) {
     const LoopScore& s = per_loop[k];
     loops.push_back({{"loop", k + 1},
                      {"end_s", s.odometry.end_stamp_s},
-                     {"odometry", ThesisErrorsJson(s.odometry.up_to_loop_end)},
-                     {"estimate", ThesisErrorsJson(s.estimate.up_to_loop_end)},
-                     {"odometry_loop_only", ThesisErrorsJson(s.odometry.loop_only)},
-                     {"estimate_loop_only", ThesisErrorsJson(s.estimate.loop_only)},
+                     {"odometry", ToJson(s.odometry.up_to_loop_end)},
+                     {"estimate", ToJson(s.estimate.up_to_loop_end)},
+                     {"odometry_loop_only", ToJson(s.odometry.loop_only)},
+                     {"estimate_loop_only", ToJson(s.estimate.loop_only)},
                      {"difference_pct", s.difference_pct}});
   }
   return loops;
@@ -77,6 +68,15 @@ nlohmann::json SensorFaultsJson(const SensorFaultReport& r) {
 
 }  // namespace
 
+nlohmann::json ToJson(const ThesisErrors& e) {
+  return {{"rmse_m", e.rmse_m}, {"centralized_rmse_m", e.centralized_rmse_m}, {"count", e.count}};
+}
+
+nlohmann::json ToJson(const ErrorStatistics& s) {
+  return {{"rmse_m", s.rmse_m}, {"mean_m", s.mean_m}, {"median_m", s.median_m}, {"std_m", s.std_m},
+          {"min_m", s.min_m},   {"max_m", s.max_m},   {"count", s.count}};
+}
+
 nlohmann::json ToJson(const RunResult& result) {
   nlohmann::json j;
   j["whiskerbench_version"] = result.whiskerbench_version;
@@ -95,15 +95,15 @@ nlohmann::json ToJson(const RunResult& result) {
   j["odom_rmse_m"] = result.per_loop.back().odometry.up_to_loop_end.rmse_m;
   j["est_rmse_m"] = result.per_loop.back().estimate.up_to_loop_end.rmse_m;
   j["difference_pct"] = result.per_loop.back().difference_pct;
-  j["ape"] = {{"odometry", StatsJson(result.ape.odometry)},
-              {"estimate", StatsJson(result.ape.estimate)},
-              {"estimate_se2_aligned", StatsJson(result.ape.estimate_se2_aligned)}};
-  j["rpe"] = {{"odometry", StatsJson(result.rpe.odometry)},
-              {"estimate", StatsJson(result.rpe.estimate)}};
+  j["ape"] = {{"odometry", ToJson(result.ape.odometry)},
+              {"estimate", ToJson(result.ape.estimate)},
+              {"estimate_se2_aligned", ToJson(result.ape.estimate_se2_aligned)}};
+  j["rpe"] = {{"odometry", ToJson(result.rpe.odometry)},
+              {"estimate", ToJson(result.rpe.estimate)}};
   j["loop_closures"] = LoopClosuresJson(result.loop_closures);
   j["estimator_statistics"] = result.estimator_statistics;
   j["sensor_faults"] = SensorFaultsJson(result.sensor_faults);
-  j["tip_error"] = StatsJson(result.tip_error);
+  j["tip_error"] = ToJson(result.tip_error);
   j["map_points"] = result.map_points;
   return j;
 }

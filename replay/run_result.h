@@ -105,5 +105,9 @@ struct RunResult {
 
 // The content of result.json.
 nlohmann::json ToJson(const RunResult& result);
+// Its parts that other results share (trajectory_score.h): one loop's eq. 1
+// errors, and evo's statistics.
+nlohmann::json ToJson(const ThesisErrors& errors);
+nlohmann::json ToJson(const ErrorStatistics& statistics);
 
 }  // namespace wb

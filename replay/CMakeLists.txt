@@ -13,6 +13,7 @@ add_library(wb_replay
   run_scoring.cc
   run_snapshot.cc
   sensor_front_end.cc
+  trajectory_score.cc
 )
 target_link_libraries(wb_replay PUBLIC wb_io wb_slam wb_golden wb_robot_model wb_whisker_model wb_common
                       Eigen3::Eigen nlohmann_json::nlohmann_json)

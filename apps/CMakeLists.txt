@@ -6,6 +6,7 @@ add_executable(whiskerbench
   json_argument.cc
   render_command.cc
   replay_command.cc
+  score_command.cc
   simulate_command.cc
   study_command.cc
 )

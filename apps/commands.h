@@ -15,5 +15,6 @@ void AddRenderCommand(CLI::App& app);
 void AddCalibrateCommand(CLI::App& app);
 void AddEstimatorsCommand(CLI::App& app);
 void AddMergeCommand(CLI::App& app);
+void AddScoreCommand(CLI::App& app);
 
 }  // namespace wb

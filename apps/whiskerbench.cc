@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   wb::AddSimulateCommand(app);
   wb::AddTracksCommand(app);
   wb::AddReplayCommand(app);
+  wb::AddScoreCommand(app);
   wb::AddStudyCommand(app);
   wb::AddMergeCommand(app);
   wb::AddRenderCommand(app);

@@ -69,6 +69,40 @@ set_tests_properties(cli.study_rejects_a_shard_that_is_not_k_of_n cli.study_reje
 add_test(NAME cli.study_rejects_an_unknown_track
          COMMAND ${expect_failure} "unknown study track 'zigzag'" $<TARGET_FILE:whiskerbench> study --tracks zigzag -o ${CMAKE_CURRENT_BINARY_DIR}/never)
 set_tests_properties(cli.study_rejects_an_unknown_track PROPERTIES LABELS unit)
+# score: TUM files from anywhere, scored with the replay's metrics.
+set(tum ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(score_against "score: '${tum}/estimate_1cm_left.tum' against '${tum}/ground_truth.tum': ")
+add_test(NAME cli.score_prints_equation_one_per_loop_and_over_the_run_with_ape_and_rpe
+         COMMAND $<TARGET_FILE:whiskerbench> score ${tum}/ground_truth.tum ${tum}/estimate_1cm_left.tum --loop-ends 0.2,0.4)
+set_tests_properties(cli.score_prints_equation_one_per_loop_and_over_the_run_with_ape_and_rpe PROPERTIES LABELS unit
+                     PASS_REGULAR_EXPRESSION "2 +0\\.400 +0\\.010000 +0\\.000000 +0\\.010000 +0\\.000000 +2\n")
+add_test(NAME cli.score_rejects_files_without_a_common_stamp
+         COMMAND ${expect_failure} "score: '${tum}/estimate_ten_seconds_later.tum' against '${tum}/ground_truth.tum': AssociateByStamp: no matching stamps between reference \\[0.000000, 0.400000\\] s and estimate \\[10.000000, 10.400000\\] s"
+                 $<TARGET_FILE:whiskerbench> score ${tum}/ground_truth.tum ${tum}/estimate_ten_seconds_later.tum)
+add_test(NAME cli.score_rejects_loop_ends_that_do_not_increase
+         COMMAND ${expect_failure} "${score_against}ScoreTrajectories: loop_ends_s must increase strictly, got 0.1 after 0.3"
+                 $<TARGET_FILE:whiskerbench> score ${tum}/ground_truth.tum ${tum}/estimate_1cm_left.tum --loop-ends 0.3,0.1)
+add_test(NAME cli.score_rejects_a_loop_end_outside_the_ground_truth
+         COMMAND ${expect_failure} "${score_against}ScoreTrajectories: loop_ends_s\\[1\\] = 5 s is outside the associated ground truth, \\[0, 0.4\\] s; expected every loop end within it"
+                 $<TARGET_FILE:whiskerbench> score ${tum}/ground_truth.tum ${tum}/estimate_1cm_left.tum --loop-ends 0.2,5)
+add_test(NAME cli.score_rejects_an_unknown_alignment
+         COMMAND ${expect_failure} "unknown alignment 'umeyama': expected none, se2, se3 or sim3"
+                 $<TARGET_FILE:whiskerbench> score ${tum}/ground_truth.tum ${tum}/estimate_1cm_left.tum --align umeyama)
+add_test(NAME cli.score_rejects_a_file_that_is_not_tum_naming_its_line
+         COMMAND ${expect_failure} "${tum}/seven_fields.tum:1: 7 space-separated fields; expected exactly 8"
+                 $<TARGET_FILE:whiskerbench> score ${tum}/seven_fields.tum ${tum}/estimate_1cm_left.tum)
+set_tests_properties(cli.score_rejects_files_without_a_common_stamp cli.score_rejects_loop_ends_that_do_not_increase
+                     cli.score_rejects_a_loop_end_outside_the_ground_truth cli.score_rejects_an_unknown_alignment
+                     cli.score_rejects_a_file_that_is_not_tum_naming_its_line PROPERTIES LABELS unit)
+find_program(WB_PYTHON3 python3)
+if(WB_PYTHON3)
+  add_test(NAME cli.score_reproduces_every_figure_of_a_replays_result_json
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/score_reproduces_replay.sh $<TARGET_FILE:whiskerbench> ${WB_PYTHON3}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/score_matches_result.py ${CMAKE_CURRENT_BINARY_DIR}/score_replay)
+  set_tests_properties(cli.score_reproduces_every_figure_of_a_replays_result_json PROPERTIES LABELS integration)
+else()
+  message(STATUS "cli.score_reproduces_every_figure_of_a_replays_result_json skipped: no python3 on PATH")
+endif()
 add_test(NAME cli.render_draws_a_replay_run
          COMMAND $<TARGET_FILE:whiskerbench> render ${CMAKE_CURRENT_BINARY_DIR}/replay_run --view side -o ${CMAKE_CURRENT_BINARY_DIR}/replay_run_side.png)
 set_tests_properties(cli.render_draws_a_replay_run PROPERTIES FIXTURES_REQUIRED replay_run LABELS integration)
@@ -89,7 +123,7 @@ add_test(NAME cli.replay_rejects_a_mast_fault_it_cannot_inject
 set_tests_properties(cli.calibrate_rejects_a_file_that_is_not_a_dataset cli.calibration_study_rejects_an_unknown_place
                      cli.simulate_rejects_a_unit_fault_as_a_mast_fault PROPERTIES LABELS unit)
 set_tests_properties(cli.replay_rejects_a_mast_fault_it_cannot_inject PROPERTIES FIXTURES_REQUIRED simulated_dataset LABELS unit)
-foreach(subcommand simulate tracks replay study merge render calibrate estimators)
+foreach(subcommand simulate tracks replay score study merge render calibrate estimators)
   add_test(NAME cli.${subcommand}_has_help COMMAND $<TARGET_FILE:whiskerbench> ${subcommand} --help)
   set_tests_properties(cli.${subcommand}_has_help PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "Usage")
 endforeach()

@@ -15,6 +15,7 @@ add_library(wb_study
   place_calibration.cc
   place_calibration_outputs.cc
   ranking.cc
+  regression_gate.cc
   report_format.cc
   run_summary.cc
   seed_list.cc

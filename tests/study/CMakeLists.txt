@@ -7,6 +7,7 @@ wb_add_test_program(study_tests
     decoded_recordings_test.cc
     place_calibration_test.cc
     ranking_test.cc
+    regression_gate_test.cc
     report_format_test.cc
     run_summary_test.cc
     seed_list_test.cc

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <stdexcept>
 
 #include "apps/commands.h"
 #include "common/progress.h"
@@ -9,6 +10,7 @@
 #include "robot_model/whisker_configurations.h"
 #include "study/calibration_study.h"
 #include "study/dataset_cache.h"
+#include "study/regression_gate.h"
 #include "study/run_summary.h"
 #include "study/study_plan.h"
 #include "study/seed_list.h"
@@ -50,6 +52,9 @@ void RunCalibrationStudyCommand(StudyArgs& args) {
   if (!args.seeds.empty() || !args.shard.empty()) {
     throw std::invalid_argument("the calibration study runs one seed (--seed) in one process: no --seeds or --shard");
   }
+  if (given.regression_gate.enabled()) {
+    throw std::invalid_argument("the calibration study has no regression gate: no --baseline");
+  }
   if (!given.configurations.empty()) options.configuration = given.configurations.front();
   ParseWhiskerConfiguration(options.configuration);  // a bad name fails before any simulation
   if (!given.tracks.empty()) options.tracks = given.tracks;
@@ -88,6 +93,27 @@ void RunCalibrationStudyCommand(StudyArgs& args) {
               wall_s, options.jobs);
 }
 
+// After the outputs are written: the cells compared with the baseline, and a
+// non-zero exit naming each one that regressed.
+void GateOnBaseline(const RegressionReport& report) {
+  std::printf("baseline     %s: %zu cell(s) compared, %zu regressed (estimate RMSE allowed %+.1f %%)\n",
+              report.options.baseline_path.c_str(), report.cells_compared, report.regressed.size(),
+              report.options.max_regression_pct);
+  for (const StudyCellId& c : report.not_in_baseline) {
+    std::printf("new          %s: not in the baseline\n", CellName(c).c_str());
+  }
+  for (const StudyCellId& c : report.not_in_study) {
+    std::printf("missing      %s: in the baseline only\n", CellName(c).c_str());
+  }
+  if (report.passed()) return;
+  std::fflush(stdout);
+  for (const CellRegression& r : report.regressed) {
+    std::fprintf(stderr, "regressed    %s\n", RegressionText(r, report.options.max_regression_pct).c_str());
+  }
+  throw std::runtime_error(std::to_string(report.regressed.size()) + " cell(s) regressed against the baseline '" +
+                           report.options.baseline_path + "' (report.md: \"Regressions against the baseline\")");
+}
+
 void RunStudyCommand(StudyArgs& args) {
   if (args.phase == "calibration") {
     RunCalibrationStudyCommand(args);
@@ -101,6 +127,8 @@ void RunStudyCommand(StudyArgs& args) {
   if (!args.seeds.empty()) options.seeds = ParseSeedList(args.seeds);
   if (!args.shard.empty()) options.shard = ParseStudyShard(args.shard);
   const StudyPlan plan = PlanStudy(options);  // a bad grid fails before any simulation
+  // And so does a bad baseline (RunStudy reads it again before its replays).
+  if (options.regression_gate.enabled()) ReadBaselineRuns(options.regression_gate.baseline_path);
   const auto start = std::chrono::steady_clock::now();
   const std::map<DatasetKey, std::string> datasets =
       RecordDatasets(ShardDatasets(plan, options.shard), options.output_dir, options.jobs, args);
@@ -142,6 +170,7 @@ void RunStudyCommand(StudyArgs& args) {
   std::printf("report       %s/report.md\nresults      %s/study.json\n", phase_dir.c_str(), phase_dir.c_str());
   std::printf("replays      %zu, %d reused from an earlier run of this build\n", study.runs.size(), reused);
   std::printf("wall time    %.1f s with %d job(s)\n", wall_s, options.jobs);
+  if (study.regressions) GateOnBaseline(*study.regressions);
 }
 
 }  // namespace
@@ -195,6 +224,15 @@ void AddStudyCommand(CLI::App& app) {
   cmd->add_flag("--per-axis-hinge", args->options.per_axis_hinge,
                 "Record the datasets with Bullet's per-axis mast hinge springs (simulate --per-axis-hinge; "
                 "not the calibration spins), in files of their own");
+  CLI::Option* baseline =
+      cmd->add_option("--baseline", args->options.regression_gate.baseline_path,
+                      "study.json of an earlier study: after writing its outputs, exit non-zero when a cell's estimate "
+                      "RMSE grew by more than --max-regression or its false loop closures grew (docs/study.md)")
+          ->check(CLI::ExistingFile);
+  cmd->add_option("--max-regression", args->options.regression_gate.max_regression_pct,
+                  "Percent by which a cell's estimate RMSE may exceed the baseline's")
+      ->needs(baseline)
+      ->capture_default_str();
   cmd->add_flag("--resimulate", args->resimulate, "Simulate every dataset again instead of reusing recordings");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress output");
   cmd->callback([args] { RunStudyCommand(*args); });

@@ -52,7 +52,14 @@ bool StudyOptions::IsValid(std::string* why) const {
          Require(phase != StudyPhase::kFaults || configurations.size() <= 1,
                  "configurations must be at most one in the fault study, got " +
                      std::to_string(configurations.size()),
-                 why);
+                 why) &&
+         RequirePart(regression_gate, "regression_gate: ", why) &&
+         (!regression_gate.enabled() || shard.whole() ||
+          Require(false,
+                  "regression_gate compares a whole study with its baseline, got shard " +
+                      std::to_string(shard.index) + " of " + std::to_string(shard.count) +
+                      " (a shard holds part of the cells)",
+                  why));
 }
 
 }  // namespace wb

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "replay/replay_run.h"
+#include "study/regression_gate.h"
 #include "study/study_shard.h"
 
 namespace wb {
@@ -47,6 +48,8 @@ struct StudyOptions {
   // Record the datasets with Bullet's per-axis hinge springs instead of the
   // axisymmetric ones (MastOptions::axisymmetric_hinge), as a what-if.
   bool per_axis_hinge = false;
+  // Compare the study with an earlier one's study.json (regression_gate.h); off by default.
+  RegressionGateOptions regression_gate;
 
   // The rules that need no registry; PlanStudy checks the names of tracks,
   // configurations and estimators against theirs.

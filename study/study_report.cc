@@ -315,6 +315,7 @@ std::string ReportMarkdown(const StudyPlan& plan, const StudyResult& result, boo
   } else {
     RankingSections(md, plan, result, pictures);
   }
+  if (result.regressions) md << RegressionsMarkdown(*result.regressions);
   return md.str();
 }
 

@@ -34,6 +34,7 @@ nlohmann::json StudyJson(const StudyOptions& options, const StudyPlan& plan, con
   if (plan.phase == StudyPhase::kPhase1 || plan.phase == StudyPhase::kPhase2) study["ranking"] = ToJson(result.ranking);
   study["summary"] = nlohmann::json::array();
   for (const SeedStatistics& s : result.seed_statistics) study["summary"].push_back(ToJson(s));
+  if (result.regressions) study["regressions"] = ToJson(*result.regressions);
   return study;
 }
 

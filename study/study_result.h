@@ -4,6 +4,7 @@
 // tools; the same bytes whatever the number of jobs).
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 
 #include "study/dataset_key.h"
 #include "study/ranking.h"
+#include "study/regression_gate.h"
 #include "study/seed_statistics.h"
 #include "study/study_options.h"
 #include "study/study_plan.h"
@@ -25,6 +27,8 @@ struct StudyResult {
   std::vector<RankedConfiguration> ranking;
   // Over the seeds, per cell, track and estimator (seed_statistics.h).
   std::vector<SeedStatistics> seed_statistics;
+  // Against the baseline, when StudyOptions::regression_gate names one.
+  std::optional<RegressionReport> regressions;
 };
 
 // The content of study.json.

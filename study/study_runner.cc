@@ -14,6 +14,7 @@
 #include "study/cell_cache.h"
 #include "study/decoded_recordings.h"
 #include "study/ranking.h"
+#include "study/regression_gate.h"
 #include "study/study_pictures.h"
 #include "study/study_record.h"
 #include "study/study_report.h"
@@ -141,6 +142,10 @@ StudyResult RunStudy(const StudyOptions& options, const StudyPlan& plan,
   if (!options.IsValid(&why)) throw std::invalid_argument("study: " + why);
   const std::string phase_dir = options.output_dir + "/" + StudyPhaseName(plan.phase);
   const std::pair<size_t, size_t> range = ShardCellRange(StudyCells(plan).size(), options.shard);
+  // Read before any replay, so a bad baseline fails early (and may be the study.json this run rewrites).
+  const std::vector<StudyRunRecord> baseline = options.regression_gate.enabled()
+                                                   ? ReadBaselineRuns(options.regression_gate.baseline_path)
+                                                   : std::vector<StudyRunRecord>{};
   StudyResult result;
   for (const DatasetKey& key : CellDatasets(plan, range)) {
     if (!dataset_paths.count(key)) throw std::invalid_argument("no dataset recorded for " + DatasetFileName(key));
@@ -152,6 +157,9 @@ StudyResult RunStudy(const StudyOptions& options, const StudyPlan& plan,
   // Results land in their cell's slot, so study.json is the same whatever the number of jobs.
   result.runs = ReplayCells(options, plan, range, dataset_paths, result.dataset_sha256, on_progress);
   if (options.shard.whole()) {
+    if (options.regression_gate.enabled()) {
+      result.regressions = CompareWithBaseline(baseline, result.runs, options.regression_gate);
+    }
     WriteStudyOutputs(options, plan, result);
   } else {
     WriteShardManifest(options, plan, range, result, phase_dir);

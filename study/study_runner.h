@@ -28,8 +28,11 @@ namespace wb {
 // returns its own runs, without a ranking.
 // A cell whose run folder holds a complete result of the same recording,
 // options and program build is reused, so a killed study continues where it
-// stopped. on_progress(done, total, reused) is called after each cell, from
-// one thread at a time. Throws std::invalid_argument for options that are not
+// stopped. With StudyOptions::regression_gate, the result's regressions
+// compare its cells with the baseline's (regression_gate.h; the baseline is
+// read before any replay), and study.json and report.md show them.
+// on_progress(done, total, reused) is called after each cell, from one thread
+// at a time. Throws std::invalid_argument for options that are not
 // valid (StudyOptions::IsValid) or a dataset of the plan without a path.
 StudyResult RunStudy(const StudyOptions& options, const StudyPlan& plan,
                      const std::map<DatasetKey, std::string>& dataset_paths,

@@ -103,6 +103,34 @@ if(WB_PYTHON3)
 else()
   message(STATUS "cli.score_reproduces_every_figure_of_a_replays_result_json skipped: no python3 on PATH")
 endif()
+# study --baseline: the regression gate for a SLAM author's CI. The refusals
+# run on a tiny grid, so that a broken one costs seconds, not a phase-1 study.
+set(tiny_grid --tracks line --configs S2 --estimators odometry --loops 1 --no-render -q)
+add_test(NAME cli.study_rejects_max_regression_without_a_baseline
+         COMMAND ${expect_failure} "--max-regression requires --baseline"
+                 $<TARGET_FILE:whiskerbench> study ${tiny_grid} --max-regression 5 -o ${CMAKE_CURRENT_BINARY_DIR}/never)
+add_test(NAME cli.study_rejects_a_baseline_that_is_not_a_study_json
+         COMMAND ${expect_failure} "baseline '${tum}/not_a_study.json': no \"runs\" list; expected the study.json of whiskerbench study"
+                 $<TARGET_FILE:whiskerbench> study ${tiny_grid} --baseline ${tum}/not_a_study.json -o ${CMAKE_CURRENT_BINARY_DIR}/never)
+add_test(NAME cli.study_rejects_a_baseline_for_a_shard
+         COMMAND ${expect_failure} "regression_gate compares a whole study with its baseline, got shard 1 of 2 (a shard holds part of the cells)"
+                 $<TARGET_FILE:whiskerbench> study ${tiny_grid} --baseline ${tum}/not_a_study.json --shard 1/2 -o ${CMAKE_CURRENT_BINARY_DIR}/never)
+add_test(NAME cli.calibration_study_rejects_a_baseline
+         COMMAND ${expect_failure} "the calibration study has no regression gate: no --baseline"
+                 $<TARGET_FILE:whiskerbench> study --phase calibration --baseline ${tum}/not_a_study.json -o ${CMAKE_CURRENT_BINARY_DIR}/never)
+set_tests_properties(cli.study_rejects_max_regression_without_a_baseline
+                     cli.study_rejects_a_baseline_that_is_not_a_study_json
+                     cli.study_rejects_a_baseline_for_a_shard cli.calibration_study_rejects_a_baseline PROPERTIES LABELS unit)
+if(WB_PYTHON3)
+  add_test(NAME cli.study_gate_fails_on_a_better_baseline_naming_the_cell_and_passes_on_an_identical_one
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study_regression_gate.sh $<TARGET_FILE:whiskerbench> ${WB_PYTHON3}
+                   ${CMAKE_CURRENT_BINARY_DIR}/regression_gate)
+  set_tests_properties(cli.study_gate_fails_on_a_better_baseline_naming_the_cell_and_passes_on_an_identical_one
+                       PROPERTIES LABELS integration)
+else()
+  message(STATUS "cli.study_gate_fails_on_a_better_baseline_naming_the_cell_and_passes_on_an_identical_one skipped: "
+                 "no python3 on PATH")
+endif()
 add_test(NAME cli.render_draws_a_replay_run
          COMMAND $<TARGET_FILE:whiskerbench> render ${CMAKE_CURRENT_BINARY_DIR}/replay_run --view side -o ${CMAKE_CURRENT_BINARY_DIR}/replay_run_side.png)
 set_tests_properties(cli.render_draws_a_replay_run PROPERTIES FIXTURES_REQUIRED replay_run LABELS integration)

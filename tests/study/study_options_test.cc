@@ -51,7 +51,20 @@ INSTANTIATE_TEST_SUITE_P(
                                o->phase = StudyPhase::kFaults;
                                o->configurations = {"S2", "N3"};
                              },
-                             "configurations must be at most one in the fault study, got 2")),
+                             "configurations must be at most one in the fault study, got 2"),
+        Broken<StudyOptions>("TheRegressionGateIsValid",
+                             [](StudyOptions* o) {
+                               o->regression_gate.baseline_path = "old/study.json";
+                               o->regression_gate.max_regression_pct = -5.0;
+                             },
+                             "regression_gate: max_regression_pct must be a finite number >= 0, got -5"),
+        Broken<StudyOptions>("TheRegressionGateComparesAWholeStudy",
+                             [](StudyOptions* o) {
+                               o->regression_gate.baseline_path = "old/study.json";
+                               o->shard = {2, 4};
+                             },
+                             "regression_gate compares a whole study with its baseline, got shard 2 of 4 (a shard "
+                             "holds part of the cells)")),
     RuleName);
 
 TEST(StudyOptions, PlanningOptionsThatAreNotValidThrowWithTheRule) {

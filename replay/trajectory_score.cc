@@ -25,9 +25,9 @@ bool LoopEndsIncrease(const std::vector<double>& ends_s, std::string* why) {
       return Require(false, "loop_ends_s[" + std::to_string(k) + "] must be finite, got " + NumberText(ends_s[k]), why);
     }
     if (k > 0 && !(ends_s[k] > ends_s[k - 1])) {
-      return Require(false,
-                     "loop_ends_s must increase strictly, got " + Seconds(ends_s[k]) + " after " + Seconds(ends_s[k - 1]),
-                     why);
+      return Require(
+          false, "loop_ends_s must increase strictly, got " + Seconds(ends_s[k]) + " after " + Seconds(ends_s[k - 1]),
+          why);
     }
   }
   return true;

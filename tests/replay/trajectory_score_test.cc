@@ -66,7 +66,8 @@ TEST(TrajectoryScore, GivesTheReplaysOwnFiguresForTheSamePoses) {
   ASSERT_EQ(score.per_loop.size(), 2u);
   for (size_t k = 0; k < 2; ++k) {
     EXPECT_EQ(score.per_loop[k].up_to_loop_end.rmse_m, replayed[k].estimate.up_to_loop_end.rmse_m);
-    EXPECT_EQ(score.per_loop[k].up_to_loop_end.centralized_rmse_m, replayed[k].estimate.up_to_loop_end.centralized_rmse_m);
+    EXPECT_EQ(score.per_loop[k].up_to_loop_end.centralized_rmse_m,
+              replayed[k].estimate.up_to_loop_end.centralized_rmse_m);
     EXPECT_EQ(score.per_loop[k].loop_only.rmse_m, replayed[k].estimate.loop_only.rmse_m);
     EXPECT_EQ(score.per_loop[k].loop_only.count, replayed[k].estimate.loop_only.count);
   }
@@ -156,7 +157,8 @@ TEST(TrajectoryScore, TrajectoriesWithoutACommonStampAreRefusedByTheAssociation)
 TEST(TrajectoryScore, InvalidOptionsAreRefusedWithTheRuleBroken) {
   TrajectoryScoreOptions options;
   options.loop_ends_s = {0.3, 0.1};
-  EXPECT_EQ(ScoreError(Truth(5), Truth(5), options), "ScoreTrajectories: loop_ends_s must increase strictly, got 0.1 after 0.3");
+  EXPECT_EQ(ScoreError(Truth(5), Truth(5), options),
+            "ScoreTrajectories: loop_ends_s must increase strictly, got 0.1 after 0.3");
 }
 
 INSTANTIATE_TEST_SUITE_P(

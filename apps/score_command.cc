@@ -81,7 +81,7 @@ void AddScoreCommand(CLI::App& app) {
   cmd->add_option("estimate", args->estimate, "Estimate, TUM, on the ground truth's time base")->required();
   cmd->add_option("--loop-ends", args->options.loop_ends_s,
                   "Ground-truth stamps where the loops end, increasing, e.g. 74.5,147.0 (a replay's result.json "
-                  "per_loop[].end_s); default: the whole run only")
+                  "per_loop[].end_s, to 9 decimals as its TUM files hold them); default: the whole run only")
       ->delimiter(',');
   cmd->add_option("--align", args->alignment,
                   "Alignment of the estimate for the APE: none, se2 (planar), se3 (evo -a) or sim3 (evo -as); "

@@ -69,6 +69,68 @@ set_tests_properties(cli.study_rejects_a_shard_that_is_not_k_of_n cli.study_reje
 add_test(NAME cli.study_rejects_an_unknown_track
          COMMAND ${expect_failure} "unknown study track 'zigzag'" $<TARGET_FILE:whiskerbench> study --tracks zigzag -o ${CMAKE_CURRENT_BINARY_DIR}/never)
 set_tests_properties(cli.study_rejects_an_unknown_track PROPERTIES LABELS unit)
+# score: TUM files from anywhere, scored with the replay's metrics.
+set(tum ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(score_against "score: '${tum}/estimate_1cm_left.tum' against '${tum}/ground_truth.tum': ")
+add_test(NAME cli.score_prints_equation_one_per_loop_and_over_the_run_with_ape_and_rpe
+         COMMAND $<TARGET_FILE:whiskerbench> score ${tum}/ground_truth.tum ${tum}/estimate_1cm_left.tum --loop-ends 0.2,0.4)
+set_tests_properties(cli.score_prints_equation_one_per_loop_and_over_the_run_with_ape_and_rpe PROPERTIES LABELS unit
+                     PASS_REGULAR_EXPRESSION "2 +0\\.400 +0\\.010000 +0\\.000000 +0\\.010000 +0\\.000000 +2\n")
+add_test(NAME cli.score_rejects_files_without_a_common_stamp
+         COMMAND ${expect_failure} "score: '${tum}/estimate_ten_seconds_later.tum' against '${tum}/ground_truth.tum': AssociateByStamp: no matching stamps between reference \\[0.000000, 0.400000\\] s and estimate \\[10.000000, 10.400000\\] s"
+                 $<TARGET_FILE:whiskerbench> score ${tum}/ground_truth.tum ${tum}/estimate_ten_seconds_later.tum)
+add_test(NAME cli.score_rejects_loop_ends_that_do_not_increase
+         COMMAND ${expect_failure} "${score_against}ScoreTrajectories: loop_ends_s must increase strictly, got 0.1 after 0.3"
+                 $<TARGET_FILE:whiskerbench> score ${tum}/ground_truth.tum ${tum}/estimate_1cm_left.tum --loop-ends 0.3,0.1)
+add_test(NAME cli.score_rejects_a_loop_end_outside_the_ground_truth
+         COMMAND ${expect_failure} "${score_against}ScoreTrajectories: loop_ends_s\\[1\\] = 5 s is outside the associated ground truth, \\[0, 0.4\\] s; expected every loop end within it"
+                 $<TARGET_FILE:whiskerbench> score ${tum}/ground_truth.tum ${tum}/estimate_1cm_left.tum --loop-ends 0.2,5)
+add_test(NAME cli.score_rejects_an_unknown_alignment
+         COMMAND ${expect_failure} "unknown alignment 'umeyama': expected none, se2, se3 or sim3"
+                 $<TARGET_FILE:whiskerbench> score ${tum}/ground_truth.tum ${tum}/estimate_1cm_left.tum --align umeyama)
+add_test(NAME cli.score_rejects_a_file_that_is_not_tum_naming_its_line
+         COMMAND ${expect_failure} "${tum}/seven_fields.tum:1: 7 space-separated fields; expected exactly 8"
+                 $<TARGET_FILE:whiskerbench> score ${tum}/seven_fields.tum ${tum}/estimate_1cm_left.tum)
+set_tests_properties(cli.score_rejects_files_without_a_common_stamp cli.score_rejects_loop_ends_that_do_not_increase
+                     cli.score_rejects_a_loop_end_outside_the_ground_truth cli.score_rejects_an_unknown_alignment
+                     cli.score_rejects_a_file_that_is_not_tum_naming_its_line PROPERTIES LABELS unit)
+find_program(WB_PYTHON3 python3)
+if(WB_PYTHON3)
+  add_test(NAME cli.score_reproduces_every_figure_of_a_replays_result_json
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/score_reproduces_replay.sh $<TARGET_FILE:whiskerbench> ${WB_PYTHON3}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/score_matches_result.py ${CMAKE_CURRENT_BINARY_DIR}/score_replay)
+  set_tests_properties(cli.score_reproduces_every_figure_of_a_replays_result_json PROPERTIES LABELS integration)
+else()
+  message(STATUS "cli.score_reproduces_every_figure_of_a_replays_result_json skipped: no python3 on PATH")
+endif()
+# study --baseline: the regression gate for a SLAM author's CI. The refusals
+# run on a tiny grid, so that a broken one costs seconds, not a phase-1 study.
+set(tiny_grid --tracks line --configs S2 --estimators odometry --loops 1 --no-render -q)
+add_test(NAME cli.study_rejects_max_regression_without_a_baseline
+         COMMAND ${expect_failure} "--max-regression requires --baseline"
+                 $<TARGET_FILE:whiskerbench> study ${tiny_grid} --max-regression 5 -o ${CMAKE_CURRENT_BINARY_DIR}/never)
+add_test(NAME cli.study_rejects_a_baseline_that_is_not_a_study_json
+         COMMAND ${expect_failure} "baseline '${tum}/not_a_study.json': no \"runs\" list; expected the study.json of whiskerbench study"
+                 $<TARGET_FILE:whiskerbench> study ${tiny_grid} --baseline ${tum}/not_a_study.json -o ${CMAKE_CURRENT_BINARY_DIR}/never)
+add_test(NAME cli.study_rejects_a_baseline_for_a_shard
+         COMMAND ${expect_failure} "regression_gate compares a whole study with its baseline, got shard 1 of 2 (a shard holds part of the cells)"
+                 $<TARGET_FILE:whiskerbench> study ${tiny_grid} --baseline ${tum}/not_a_study.json --shard 1/2 -o ${CMAKE_CURRENT_BINARY_DIR}/never)
+add_test(NAME cli.calibration_study_rejects_a_baseline
+         COMMAND ${expect_failure} "the calibration study has no regression gate: no --baseline"
+                 $<TARGET_FILE:whiskerbench> study --phase calibration --baseline ${tum}/not_a_study.json -o ${CMAKE_CURRENT_BINARY_DIR}/never)
+set_tests_properties(cli.study_rejects_max_regression_without_a_baseline
+                     cli.study_rejects_a_baseline_that_is_not_a_study_json
+                     cli.study_rejects_a_baseline_for_a_shard cli.calibration_study_rejects_a_baseline PROPERTIES LABELS unit)
+if(WB_PYTHON3)
+  add_test(NAME cli.study_gate_fails_on_a_better_baseline_naming_the_cell_and_passes_on_an_identical_one
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study_regression_gate.sh $<TARGET_FILE:whiskerbench> ${WB_PYTHON3}
+                   ${CMAKE_CURRENT_BINARY_DIR}/regression_gate)
+  set_tests_properties(cli.study_gate_fails_on_a_better_baseline_naming_the_cell_and_passes_on_an_identical_one
+                       PROPERTIES LABELS integration)
+else()
+  message(STATUS "cli.study_gate_fails_on_a_better_baseline_naming_the_cell_and_passes_on_an_identical_one skipped: "
+                 "no python3 on PATH")
+endif()
 add_test(NAME cli.render_draws_a_replay_run
          COMMAND $<TARGET_FILE:whiskerbench> render ${CMAKE_CURRENT_BINARY_DIR}/replay_run --view side -o ${CMAKE_CURRENT_BINARY_DIR}/replay_run_side.png)
 set_tests_properties(cli.render_draws_a_replay_run PROPERTIES FIXTURES_REQUIRED replay_run LABELS integration)
@@ -89,7 +151,7 @@ add_test(NAME cli.replay_rejects_a_mast_fault_it_cannot_inject
 set_tests_properties(cli.calibrate_rejects_a_file_that_is_not_a_dataset cli.calibration_study_rejects_an_unknown_place
                      cli.simulate_rejects_a_unit_fault_as_a_mast_fault PROPERTIES LABELS unit)
 set_tests_properties(cli.replay_rejects_a_mast_fault_it_cannot_inject PROPERTIES FIXTURES_REQUIRED simulated_dataset LABELS unit)
-foreach(subcommand simulate tracks replay study merge render calibrate estimators)
+foreach(subcommand simulate tracks replay score study merge render calibrate estimators)
   add_test(NAME cli.${subcommand}_has_help COMMAND $<TARGET_FILE:whiskerbench> ${subcommand} --help)
   set_tests_properties(cli.${subcommand}_has_help PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "Usage")
 endforeach()

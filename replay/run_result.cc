@@ -33,13 +33,21 @@ nlohmann::json LoopClosuresJson(const LoopClosureScores& c) {
                     {"error_deg", s.error_deg},
                     {"false", s.is_false}});
   }
+  const ClosureErrorDistribution& e = c.errors;
   return {{"accepted", c.accepted},
           {"rejected", c.rejected},
           {"false", c.false_accepted},
+          {"beyond_strict", c.beyond_strict},
           {"each", each},
+          {"error",
+           {{"median_m", e.median_m}, {"p95_m", e.p95_m}, {"max_m", e.max_m},
+            {"median_deg", e.median_deg}, {"p95_deg", e.p95_deg}, {"max_deg", e.max_deg}}},
           {"false_if_beyond",
            {{"translation_m", c.false_beyond_translation_m},
-            {"rotation_deg", c.false_beyond_rotation_deg}}}};
+            {"rotation_deg", c.false_beyond_rotation_deg}}},
+          {"strict_if_beyond",
+           {{"translation_m", c.strict_beyond_translation_m},
+            {"rotation_deg", c.strict_beyond_rotation_deg}}}};
 }
 
 nlohmann::json SensorFaultsJson(const SensorFaultReport& r) {

@@ -3,6 +3,7 @@
 // What a replay found, as types: everything result.json holds. ToJson gives
 // that file's content; it is the one place the run's JSON is made.
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -56,14 +57,28 @@ struct LoopClosureScore {
   bool is_false = false;  // beyond LoopClosureScores::false_beyond_*
 };
 
+// How far the accepted closures are off the ground truth: median, 95th
+// percentile (linear between order statistics, numpy.percentile's default)
+// and maximum, in translation and in rotation; NaN without a closure.
+struct ClosureErrorDistribution {
+  double median_m = std::nan(""), p95_m = std::nan(""), max_m = std::nan("");
+  double median_deg = std::nan(""), p95_deg = std::nan(""), max_deg = std::nan("");
+};
+
 struct LoopClosureScores {
   int accepted = 0;
   int rejected = 0;
   int false_accepted = 0;
+  // Accepted closures off by more than the strict tolerance (not necessarily false).
+  int beyond_strict = 0;
   std::vector<LoopClosureScore> each;  // per accepted closure
+  ClosureErrorDistribution errors;  // of `each`
   // A closure is false beyond either error.
   double false_beyond_translation_m = 0.0;
   double false_beyond_rotation_deg = 0.0;
+  // And counted in beyond_strict beyond either of these.
+  double strict_beyond_translation_m = 0.0;
+  double strict_beyond_rotation_deg = 0.0;
 };
 
 // One whisker its health monitor declared faulty or excluded readings of.

@@ -1,5 +1,6 @@
 #include "replay/run_scoring.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -7,6 +8,35 @@
 #include <string>
 
 namespace wb {
+namespace {
+
+// numpy.percentile(values, percent) with its default linear interpolation.
+double Percentile(std::vector<double> values, double percent) {
+  std::sort(values.begin(), values.end());
+  const double rank = percent / 100.0 * static_cast<double>(values.size() - 1);
+  const size_t below = static_cast<size_t>(std::floor(rank));
+  const size_t above = std::min(below + 1, values.size() - 1);
+  return values[below] + (rank - static_cast<double>(below)) * (values[above] - values[below]);
+}
+
+ClosureErrorDistribution DistributionOf(const std::vector<LoopClosureScore>& closures) {
+  ClosureErrorDistribution d;
+  if (closures.empty()) return d;
+  std::vector<double> m, deg;
+  for (const LoopClosureScore& c : closures) {
+    m.push_back(c.error_m);
+    deg.push_back(c.error_deg);
+  }
+  d.median_m = Percentile(m, 50.0);
+  d.p95_m = Percentile(m, 95.0);
+  d.max_m = Percentile(m, 100.0);
+  d.median_deg = Percentile(deg, 50.0);
+  d.p95_deg = Percentile(deg, 95.0);
+  d.max_deg = Percentile(deg, 100.0);
+  return d;
+}
+
+}  // namespace
 
 LoopClosureScores ScoreLoopClosures(const std::vector<LoopClosure>& accepted, int rejected,
                                     const FrameSpool& frames) {
@@ -21,6 +51,8 @@ LoopClosureScores ScoreLoopClosures(const std::vector<LoopClosure>& accepted, in
   scores.rejected = rejected;
   scores.false_beyond_translation_m = kFalseLoopTranslation_m;
   scores.false_beyond_rotation_deg = kFalseLoopRotation_deg;
+  scores.strict_beyond_translation_m = kStrictLoopTranslation_m;
+  scores.strict_beyond_rotation_deg = kStrictLoopRotation_deg;
   for (const LoopClosure& c : accepted) {
     const auto from = truth_at.find(c.from_stamp_ns);
     const auto to = truth_at.find(c.to_stamp_ns);
@@ -32,8 +64,10 @@ LoopClosureScores ScoreLoopClosures(const std::vector<LoopClosure>& accepted, in
     const double rotation_deg = Eigen::AngleAxisd(error.rotation()).angle() * 180.0 / M_PI;
     const bool wrong = error.translation().norm() > kFalseLoopTranslation_m || rotation_deg > kFalseLoopRotation_deg;
     scores.false_accepted += wrong;
+    scores.beyond_strict += error.translation().norm() > kStrictLoopTranslation_m || rotation_deg > kStrictLoopRotation_deg;
     scores.each.push_back({c.from_stamp_ns * 1e-9, c.to_stamp_ns * 1e-9, error.translation().norm(), rotation_deg, wrong});
   }
+  scores.errors = DistributionOf(scores.each);
   return scores;
 }
 

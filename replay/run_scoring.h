@@ -19,6 +19,10 @@ namespace wb {
 // ground truth's by more than this (SLAM issue: 0.2 m or 5 deg).
 constexpr double kFalseLoopTranslation_m = 0.2;
 constexpr double kFalseLoopRotation_deg = 5.0;
+// The stricter count beside it: a closure more than 5 cm or 1 deg off (the
+// statistics issue), about the core's own acceptance gates (2 cm tips, 1 deg).
+constexpr double kStrictLoopTranslation_m = 0.05;
+constexpr double kStrictLoopRotation_deg = 1.0;
 
 // Each accepted closure against the ground truth at its two stamps. Throws
 // std::logic_error for a closure that names a frame the spool does not hold.

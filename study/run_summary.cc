@@ -1,5 +1,7 @@
 #include "study/run_summary.h"
 
+#include <cmath>
+
 namespace wb {
 
 double Mean(const std::vector<double>& values) {
@@ -22,6 +24,10 @@ RunSummary SummariseRuns(const std::vector<StudyRunRecord>& runs, const std::str
     r.accepted += run.closures_accepted;
     r.rejected += run.closures_rejected;
     r.false_accepted += run.closures_false;
+    r.beyond_strict += run.closures_beyond_strict;
+    // fmax ignores the NaN of a run without closures.
+    r.max_closure_error_m = std::fmax(r.max_closure_error_m, run.closure_errors.max_m);
+    r.max_closure_error_deg = std::fmax(r.max_closure_error_deg, run.closure_errors.max_deg);
   }
   r.mean_odom_rmse_m = Mean(odom);
   r.mean_est_rmse_m = Mean(est);

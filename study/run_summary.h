@@ -2,6 +2,7 @@
 
 // Means over a study's runs, for the report and the command's table.
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,6 +24,10 @@ struct RunSummary {
   double mean_est_rmse_m = 0.0;
   double mean_difference_pct = 0.0;
   int accepted = 0, rejected = 0, false_accepted = 0;
+  int beyond_strict = 0;  // accepted closures more than 5 cm or 1 deg off
+  // The largest error of an accepted closure over the runs; NaN without one.
+  double max_closure_error_m = std::nan("");
+  double max_closure_error_deg = std::nan("");
 };
 RunSummary SummariseRuns(const std::vector<StudyRunRecord>& runs, const std::string& track,
                          const std::string& estimator, const std::optional<std::string>& faults = std::nullopt);

@@ -33,6 +33,22 @@ nlohmann::json ToJson(const StudyLoopRecord& loop) {
           {"difference_pct", loop.difference_pct}};
 }
 
+ClosureErrorDistribution ClosureErrorsOfResult(const nlohmann::json& error) {
+  ClosureErrorDistribution d;
+  d.median_m = Number(error["median_m"]);
+  d.p95_m = Number(error["p95_m"]);
+  d.max_m = Number(error["max_m"]);
+  d.median_deg = Number(error["median_deg"]);
+  d.p95_deg = Number(error["p95_deg"]);
+  d.max_deg = Number(error["max_deg"]);
+  return d;
+}
+
+nlohmann::json ToJson(const ClosureErrorDistribution& d) {
+  return {{"median_m", d.median_m}, {"p95_m", d.p95_m},         {"max_m", d.max_m},
+          {"median_deg", d.median_deg}, {"p95_deg", d.p95_deg}, {"max_deg", d.max_deg}};
+}
+
 }  // namespace
 
 StudyRunRecord StudyRunRecordOfResult(const StudyCell& cell, int loops, const nlohmann::json& result) {
@@ -55,6 +71,8 @@ StudyRunRecord StudyRunRecordOfResult(const StudyCell& cell, int loops, const nl
   r.closures_accepted = result["loop_closures"]["accepted"].get<int>();
   r.closures_rejected = result["loop_closures"]["rejected"].get<int>();
   r.closures_false = result["loop_closures"]["false"].get<int>();
+  r.closures_beyond_strict = result["loop_closures"]["beyond_strict"].get<int>();
+  r.closure_errors = ClosureErrorsOfResult(result["loop_closures"]["error"]);
   r.tip_error_median_m = Number(result["tip_error"]["median_m"]);
   r.map_points = result["map_points"].get<size_t>();
   r.dataset_sha256 = result["dataset"]["sha256"].get<std::string>();
@@ -80,7 +98,11 @@ nlohmann::json ToJson(const StudyRunRecord& run) {
           {"centralized_difference_pct", run.centralized_difference_pct},
           {"per_loop", per_loop},
           {"loop_closures",
-           {{"accepted", run.closures_accepted}, {"rejected", run.closures_rejected}, {"false", run.closures_false}}},
+           {{"accepted", run.closures_accepted},
+            {"rejected", run.closures_rejected},
+            {"false", run.closures_false},
+            {"beyond_strict", run.closures_beyond_strict},
+            {"error", ToJson(run.closure_errors)}}},
           {"tip_error_median_m", run.tip_error_median_m},
           {"map_points", run.map_points},
           {"dataset_sha256", run.dataset_sha256},

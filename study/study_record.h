@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "replay/run_result.h"
 #include "study/study_plan.h"
 
 namespace wb {
@@ -45,6 +46,8 @@ struct StudyRunRecord {
   int closures_accepted = 0;
   int closures_rejected = 0;
   int closures_false = 0;  // accepted, but beyond the replay's tolerance of the truth
+  int closures_beyond_strict = 0;  // accepted, and off by more than 5 cm or 1 deg (run_scoring.h)
+  ClosureErrorDistribution closure_errors;  // of the accepted ones against ground truth
   double tip_error_median_m = 0.0;  // NaN (null in JSON) where no tip was in contact
   size_t map_points = 0;
   std::string dataset_sha256;

@@ -1,6 +1,7 @@
 #include "study/study_report.h"
 
 
+#include <cmath>
 #include <optional>
 #include <sstream>
 #include <vector>
@@ -93,13 +94,18 @@ void EstimatorTable(std::ostringstream& md, const StudyPlan& plan, const std::ve
   const std::optional<std::string> faults =
       plan.phase == StudyPhase::kFaults ? std::optional<std::string>("none") : std::nullopt;
   md << "| track | estimator | mean odometry RMSE [m] | mean estimate RMSE [m] | mean difference [%] | cells better "
-        "than odometry | loop closures accepted / rejected / false |\n|---|---|---|---|---|---|---|\n";
+        "than odometry | loop closures accepted / rejected / false | accepted more than 5 cm or 1° off | largest "
+        "closure error [cm / °] |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const std::string& t : plan.tracks) {
     for (const std::string& e : plan.estimators) {
       const RunSummary r = SummariseRuns(runs, t, e, faults);
       md << "| " << t << " | " << e << " | " << Fixed(r.mean_odom_rmse_m, 3) << " | " << Fixed(r.mean_est_rmse_m, 3)
          << " | " << Pct(r.mean_difference_pct) << " | " << r.better_than_odometry << " of " << r.runs << " | "
-         << r.accepted << " / " << r.rejected << " / " << r.false_accepted << " |\n";
+         << r.accepted << " / " << r.rejected << " / " << r.false_accepted << " | " << r.beyond_strict << " | "
+         << (std::isnan(r.max_closure_error_m) ? std::string("none")
+                                               : Fixed(100.0 * r.max_closure_error_m, 1) + " / " +
+                                                     Fixed(r.max_closure_error_deg, 2))
+         << " |\n";
     }
   }
 }

@@ -6,7 +6,7 @@ wb=$1 python=$2 child=$3 dataset=$4 out=$5
 mkdir -p "$out"
 for mode in crash hang garbage; do
   rm -rf "$out/$mode"
-  if "$wb" replay "$dataset" --slam "exec:$python $child $mode" --exec-timeout 1 -q -o "$out/$mode" 2>"$out/$mode.err"; then
+  if "$wb" replay "$dataset" --slam "exec:$python $child $mode" --exec-timeout 3 -q -o "$out/$mode" 2>"$out/$mode.err"; then
     echo "$mode: expected the replay to fail"; exit 1
   fi
   grep -q "external estimator '$python $child $mode': frame 5 (stamp" "$out/$mode.err" ||

@@ -59,10 +59,12 @@ TEST(RunResultJson, WritesApeRpeAndTipStatisticsWithoutTheSumOfSquares) {
   EXPECT_EQ(j["tip_error"]["max_m"].get<double>(), 0.002);
 }
 
-TEST(RunResultJson, WritesEveryLoopClosureAndTheThresholdsThatMakeOneFalse) {
+TEST(RunResultJson, WritesEveryLoopClosureTheirErrorsAndTheThresholdsThatMakeOneFalseOrStrictlyOff) {
   EXPECT_EQ(ToJson(SmallRun())["loop_closures"].dump(),
-            R"({"accepted":1,"each":[{"error_deg":1.0,"error_m":0.3,"false":true,"from_s":1.5,"to_s":2.5}],)"
-            R"("false":1,"false_if_beyond":{"rotation_deg":5.0,"translation_m":0.2},"rejected":2})");
+            R"({"accepted":1,"beyond_strict":1,"each":[{"error_deg":1.0,"error_m":0.3,"false":true,"from_s":1.5,)"
+            R"("to_s":2.5}],"error":{"max_deg":1.0,"max_m":0.3,"median_deg":1.0,"median_m":0.3,"p95_deg":1.0,)"
+            R"("p95_m":0.3},"false":1,"false_if_beyond":{"rotation_deg":5.0,"translation_m":0.2},"rejected":2,)"
+            R"("strict_if_beyond":{"rotation_deg":1.0,"translation_m":0.05}})");
 }
 
 TEST(RunResultJson, WritesTheInjectedFaultsAndWhatTheMonitorsDeclared) {

@@ -90,6 +90,35 @@ TEST(RunScoring, AClosureIsFalseBeyondTwentyCentimetresOrFiveDegreesOfTheTruth) 
   EXPECT_EQ(scores.false_beyond_rotation_deg, 5.0);
 }
 
+TEST(RunScoring, CountsClosuresBeyondFiveCentimetresOrOneDegreeAndGivesTheirErrorDistribution) {
+  FrameSpool frames("run scoring test");
+  FillStraightRun(frames);
+  const int64_t from = 0, to = 4'000'000'000;  // truth: 2 m along x
+  // Off by 1, 3, 6 and 30 cm; the 3 cm one also by 1.5 deg.
+  const std::vector<LoopClosure> closures = {
+      {from, to, At(2.01, 0.0)}, {from, to, At(2.0, 0.03, 1.5)}, {from, to, At(2.06, 0.0)}, {from, to, At(2.3, 0.0)}};
+  const LoopClosureScores scores = ScoreLoopClosures(closures, 0, frames);
+  EXPECT_EQ(scores.false_accepted, 1);
+  EXPECT_EQ(scores.beyond_strict, 3);  // 3 cm at 1.5 deg, 6 cm, 30 cm
+  EXPECT_EQ(scores.strict_beyond_translation_m, 0.05);
+  EXPECT_EQ(scores.strict_beyond_rotation_deg, 1.0);
+  // numpy.percentile([1, 3, 6, 30], 50) = 4.5, (.., 95) = 6 + 0.85 * 24 = 26.4.
+  EXPECT_NEAR(scores.errors.median_m, 0.045, 1e-9);
+  EXPECT_NEAR(scores.errors.p95_m, 0.264, 1e-9);
+  EXPECT_NEAR(scores.errors.max_m, 0.30, 1e-9);
+  EXPECT_NEAR(scores.errors.max_deg, 1.5, 1e-9);
+  EXPECT_NEAR(scores.errors.median_deg, 0.0, 1e-9);
+}
+
+TEST(RunScoring, WithoutClosuresTheErrorDistributionIsNotANumber) {
+  FrameSpool frames("run scoring test");
+  FillStraightRun(frames);
+  const LoopClosureScores scores = ScoreLoopClosures({}, 3, frames);
+  EXPECT_EQ(scores.beyond_strict, 0);
+  EXPECT_TRUE(std::isnan(scores.errors.median_m));
+  EXPECT_TRUE(std::isnan(scores.errors.max_deg));
+}
+
 TEST(RunScoring, AClosureAtAStampWithoutAFrameIsALogicError) {
   FrameSpool frames("run scoring test");
   FillStraightRun(frames);

@@ -44,7 +44,16 @@ inline RunResult SmallRun() {
   r.per_loop = {{Loop(0.2, 0.1), Loop(0.05, 0.04), 75.0}};
   r.ape = {Stats(1.0), Stats(2.0), Stats(0.5)};
   r.rpe = {Stats(1.0), Stats(2.0)};
-  r.loop_closures = {1, 2, 1, {{1.5, 2.5, 0.3, 1.0, true}}, 0.2, 5.0};
+  r.loop_closures.accepted = 1;
+  r.loop_closures.rejected = 2;
+  r.loop_closures.false_accepted = 1;
+  r.loop_closures.beyond_strict = 1;
+  r.loop_closures.each = {{1.5, 2.5, 0.3, 1.0, true}};
+  r.loop_closures.errors = {0.3, 0.3, 0.3, 1.0, 1.0, 1.0};
+  r.loop_closures.false_beyond_translation_m = 0.2;
+  r.loop_closures.false_beyond_rotation_deg = 5.0;
+  r.loop_closures.strict_beyond_translation_m = 0.05;
+  r.loop_closures.strict_beyond_rotation_deg = 1.0;
   r.estimator_statistics = {{"nodes", 12}};
   r.sensor_faults.injected = {{SensorFaultKind::kFrozen, 3, 5.0}, {SensorFaultKind::kArrayLost, 5, 10.0}};
   r.sensor_faults.dropped_frame_fraction = 0.05;

@@ -25,7 +25,14 @@ nlohmann::json ResultJson() {
            {{"per_whisker",
              {{{"whisker", 3}, {"declared", {{{"kind", "frozen"}, {"stamp_s", 12.0}}}}},
               {{"whisker", 5}, {"declared", nlohmann::json::array()}}}}}},
-          {"loop_closures", {{"accepted", 4}, {"rejected", 2}, {"false", 1}}},
+          {"loop_closures",
+           {{"accepted", 4},
+            {"rejected", 2},
+            {"false", 1},
+            {"beyond_strict", 2},
+            {"error",
+             {{"median_m", 0.02}, {"p95_m", 0.2}, {"max_m", 0.25}, {"median_deg", 0.5}, {"p95_deg", 2.0},
+              {"max_deg", 3.0}}}}},
           {"tip_error", {{"median_m", nullptr}}},
           {"map_points", 1234},
           {"dataset", {{"sha256", "ab12"}}}};
@@ -80,7 +87,9 @@ TEST(StudyRecord, StudyJsonNamesEveryFieldAsOtherToolsReadIt) {
        "est_centralized_rmse_m": 0.09, "difference_pct": 50.0},
       {"loop": 2, "odom_rmse_m": 0.4, "est_rmse_m": 0.1, "odom_centralized_rmse_m": 0.3,
        "est_centralized_rmse_m": 0.15, "difference_pct": 75.0}],
-    "loop_closures": {"accepted": 4, "rejected": 2, "false": 1},
+    "loop_closures": {"accepted": 4, "rejected": 2, "false": 1, "beyond_strict": 2,
+                      "error": {"median_m": 0.02, "p95_m": 0.2, "max_m": 0.25,
+                                "median_deg": 0.5, "p95_deg": 2.0, "max_deg": 3.0}},
     "tip_error_median_m": null, "map_points": 1234, "dataset_sha256": "ab12",
     "run_dir": "runs/circle/S2_core_seed7_faults_4_whiskers"})");
   EXPECT_EQ(ToJson(StudyRunRecordOfResult(kCell, 2, ResultJson())).dump(2), expected.dump(2));

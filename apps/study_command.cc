@@ -228,6 +228,9 @@ void AddStudyCommand(CLI::App& app) {
                 "No snapshots or charts (they need OSMesa)");
   cmd->add_flag("--rerun", [args](int64_t) { args->options.reuse_results = false; },
                 "Replay every cell again instead of reusing complete results of this build");
+  cmd->add_option("--track-seed", args->options.track_seed,
+                  "Layout of the random track (final test): 0 is the development layout; test another with e.g. 101")
+      ->capture_default_str();
   cmd->add_flag("--per-axis-hinge", args->options.per_axis_hinge,
                 "Record the datasets with Bullet's per-axis mast hinge springs (simulate --per-axis-hinge; "
                 "not the calibration spins), in files of their own");

@@ -8,8 +8,9 @@
 namespace wb {
 
 bool DatasetKey::operator<(const DatasetKey& other) const {
-  return std::tie(track, loops, seed, mast_faults, place, per_axis_hinge) <
-         std::tie(other.track, other.loops, other.seed, other.mast_faults, other.place, other.per_axis_hinge);
+  return std::tie(track, loops, seed, mast_faults, place, per_axis_hinge, track_seed) <
+         std::tie(other.track, other.loops, other.seed, other.mast_faults, other.place, other.per_axis_hinge,
+                  other.track_seed);
 }
 
 std::string DatasetFileName(const DatasetKey& key) {
@@ -21,6 +22,7 @@ std::string DatasetFileName(const DatasetKey& key) {
     name += "_" + std::to_string(faults) + "masts_" + Sha256OfString(key.mast_faults).substr(0, 10);
   }
   if (key.per_axis_hinge) name += "_per_axis";
+  if (key.track_seed != 0) name += "_layout" + std::to_string(key.track_seed);
   return name + ".mcap";
 }
 

@@ -21,11 +21,14 @@ struct DatasetKey {
   // axisymmetric spring (MastOptions::axisymmetric_hinge); never for a
   // calibration spin.
   bool per_axis_hinge = false;
+  // The random track's layout (TrackOptions::seed); 0, the development
+  // layout, for every other track.
+  uint64_t track_seed = 0;
   bool operator<(const DatasetKey& other) const;
 };
 // "<track>_<loops>loops_seed<seed>.mcap"; a calibration spin "spin_<place>_seed<seed>.mcap"; with faulty masts
 // "<track>_<loops>loops_seed<seed>_<n>masts_<10 hex of the spec's SHA-256>.mcap"; with per-axis hinges
-// "..._per_axis.mcap"
+// "..._per_axis.mcap"; a random track of another layout "..._layout<track_seed>.mcap"
 std::string DatasetFileName(const DatasetKey& key);
 
 }  // namespace wb

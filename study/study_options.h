@@ -48,6 +48,10 @@ struct StudyOptions {
   // Record the datasets with Bullet's per-axis hinge springs instead of the
   // axisymmetric ones (MastOptions::axisymmetric_hinge), as a what-if.
   bool per_axis_hinge = false;
+  // The random track's layout (simulate --track-seed). 0 is the layout the
+  // parameters were developed on (the final test's random track is a prefix
+  // of the 1 km development run); a held-out final test draws another.
+  uint64_t track_seed = 0;
   // Compare the study with an earlier one's study.json (regression_gate.h); off by default.
   RegressionGateOptions regression_gate;
 

@@ -33,7 +33,7 @@ constexpr int kFaultStudyMasts = 8;
 // its key is built, for planning and for looking it up when replaying.
 DatasetKey StudyDataset(const StudyPlan& plan, const std::string& track, uint64_t seed,
                         const std::string& mast_faults) {
-  return {track, plan.loops, seed, mast_faults, "", plan.per_axis_hinge};
+  return {track, plan.loops, seed, mast_faults, "", plan.per_axis_hinge, track == "random" ? plan.track_seed : 0};
 }
 
 // The configurations ranked best in a previous phase's study.json, if any.
@@ -153,6 +153,7 @@ StudyPlan PlanStudy(const StudyOptions& options) {
   StudyPlan plan;
   plan.phase = options.phase;
   plan.per_axis_hinge = options.per_axis_hinge;
+  plan.track_seed = options.track_seed;
   PlanTracks(options, &plan);
   PlanConfigurations(options, &plan);
   PlanEstimators(options, &plan);

@@ -51,6 +51,7 @@ struct StudyPlan {
   // Fault cases ("none" only, outside the fault study).
   std::vector<FaultCase> fault_cases;
   bool per_axis_hinge = false;  // StudyOptions::per_axis_hinge: every recording has them
+  uint64_t track_seed = 0;  // StudyOptions::track_seed: the random track's layout
 };
 
 // Fault study: S2, the four tracks, 3 loops, cases "none", "4 whiskers",

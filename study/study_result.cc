@@ -27,6 +27,7 @@ nlohmann::json StudyJson(const StudyOptions& options, const StudyPlan& plan, con
                                  {"seed", key.seed},
                                  {"mast_faults", key.mast_faults},
                                  {"per_axis_hinge", key.per_axis_hinge},
+                                 {"track_seed", key.track_seed},
                                  {"sha256", result.dataset_sha256.at(key)}});
   }
   study["runs"] = nlohmann::json::array();

@@ -49,6 +49,7 @@ nlohmann::json StudyPlanInputs(const StudyOptions& options, const StudyPlan& pla
           {"seeds", plan.seeds},
           {"loops", plan.loops},
           {"per_axis_hinge", plan.per_axis_hinge},
+          {"track_seed", plan.track_seed},
           {"render", options.render},
           {"map_voxel_size_m", options.replay.map_voxel_size_m},
           {"estimator_parameters", options.replay.estimator_parameters}};
@@ -68,6 +69,7 @@ StudyOptions StudyOptionsOfPlanInputs(const nlohmann::json& inputs, const std::s
     options.seeds = inputs.at("seeds").get<std::vector<uint64_t>>();
     options.loops = inputs.at("loops").get<int>();
     options.per_axis_hinge = inputs.at("per_axis_hinge").get<bool>();
+    options.track_seed = inputs.at("track_seed").get<uint64_t>();
     options.render = inputs.at("render").get<bool>();
     options.replay.map_voxel_size_m = inputs.at("map_voxel_size_m").get<double>();
     options.replay.estimator_parameters = inputs.at("estimator_parameters");

@@ -13,6 +13,7 @@ TEST(StudyDatasetFileName, NamesARecordingByTrackLoopsAndSeedAndByItsFaultyMasts
   EXPECT_NE(masts, DatasetFileName({"circle", 3, 1, "broken:12@30.5,stuck:40@11", ""}));
   EXPECT_EQ(DatasetFileName({"spin", 1, 2, "", "B1"}), "spin_B1_seed2.mcap");
   EXPECT_EQ(DatasetFileName({"eight", 3, 1, "", "", true}), "eight_3loops_seed1_per_axis.mcap");
+  EXPECT_EQ(DatasetFileName({"random", 5, 100, "", "", false, 101}), "random_5loops_seed100_layout101.mcap");
 }
 
 TEST(StudyDatasetKey, RecordingsThatDifferOnlyInTheirHingesAreTwoKeys) {

@@ -112,6 +112,18 @@ TEST_F(StudyPlanTest, WithPerAxisHingesEveryRecordingOfTheStudyHasThemAndAFileOf
   EXPECT_FALSE(PlanStudy(Options(StudyPhase::kFaults)).datasets.back().per_axis_hinge);
 }
 
+TEST_F(StudyPlanTest, ATrackSeedLaysOutTheRandomTrackOnlyAndTheOthersShareTheirRecordings) {
+  StudyOptions options = Options(StudyPhase::kFinal);
+  options.track_seed = 101;
+  const StudyPlan plan = PlanStudy(options);
+  int random = 0;
+  for (const DatasetKey& key : plan.datasets) {
+    EXPECT_EQ(key.track_seed, key.track == "random" ? 101u : 0u) << DatasetFileName(key);
+    random += key.track == "random";
+  }
+  EXPECT_EQ(random, 1);
+}
+
 TEST_F(StudyPlanTest, RejectsAnUnknownTrackConfigurationOrEstimatorBeforeAnyWork) {
   StudyOptions options = Options(StudyPhase::kPhase1);
   options.tracks = {"zigzag"};

@@ -132,6 +132,27 @@ constexpr NamedMsgText kWhiskerbenchMsgTexts[] = {
      "bool[] in_contact\n"},
 };
 
+// The RM3's, verbatim [rm3-ros: robominer_msgs/msg/WhiskerArray.msg, Whisker.msg, WhiskerPosInGrid.msg]:
+// their package-relative field types resolve within robominer_msgs, as in ROS 2.
+constexpr NamedMsgText kRobominerMsgTexts[] = {
+    {"robominer_msgs/WhiskerArray",
+     "std_msgs/Header header\n"
+     "uint8 num_mux\n"
+     "uint8 num_sensors\n"
+     "string representation\n"
+     "Whisker[] whiskers\n"},
+    {"robominer_msgs/Whisker",
+     "WhiskerPosInGrid pos\n"
+     "bool has_error\n"
+     "float32 x\n"
+     "float32 y\n"
+     "float32 z\n"},
+    {"robominer_msgs/WhiskerPosInGrid",
+     "uint8 row_num\n"
+     "uint8 col_num\n"
+     "float32 offset_y\n"},
+};
+
 const std::map<std::string, std::string, std::less<>>& MsgTexts() {
   static const std::map<std::string, std::string, std::less<>> texts = [] {
     std::map<std::string, std::string, std::less<>> map;
@@ -142,6 +163,7 @@ const std::map<std::string, std::string, std::less<>>& MsgTexts() {
     add(kGeometryMsgTexts);
     add(kNavSensorTfMsgTexts);
     add(kWhiskerbenchMsgTexts);
+    add(kRobominerMsgTexts);
     return map;
   }();
   return texts;
@@ -156,9 +178,17 @@ const std::string& MsgText(std::string_view short_name) {
   return it->second;
 }
 
-// The complex field types of a .msg text in field order: the first token of
-// each field line, minus any array suffix, if it contains a '/'.
-std::vector<std::string> Dependencies(const std::string& text) {
+bool IsPrimitiveType(const std::string& type) {
+  static const std::set<std::string, std::less<>> primitives = {
+      "bool",  "byte",   "char",   "float32", "float64", "int8",   "uint8",  "int16",
+      "uint16", "int32", "uint32", "int64",   "uint64",  "string", "wstring"};
+  return primitives.count(type.substr(0, type.find("<="))) != 0;  // "string<=10" is bounded
+}
+
+// The complex field types of a .msg text of package 'package' in field order: the first
+// token of each field line, minus any array suffix, unless primitive; a type without a
+// package is of 'package' ([ros2-interfaces]: "Whisker" in robominer_msgs is robominer_msgs/Whisker).
+std::vector<std::string> Dependencies(const std::string& text, const std::string& package) {
   std::vector<std::string> deps;
   std::istringstream lines(text);
   std::string line;
@@ -167,17 +197,21 @@ std::vector<std::string> Dependencies(const std::string& text) {
     std::string type;
     if (!(tokens >> type)) continue;
     type = type.substr(0, type.find('['));
-    if (type.find('/') != std::string::npos) deps.push_back(type);
+    if (IsPrimitiveType(type)) continue;
+    deps.push_back(type.find('/') == std::string::npos ? package + "/" + type : type);
   }
   return deps;
 }
 
-void AppendDependencies(const std::string& text, std::set<std::string>& done, std::string& out) {
-  for (const std::string& dep : Dependencies(text)) {
+std::string PackageOf(const std::string& short_name) { return short_name.substr(0, short_name.find('/')); }
+
+void AppendDependencies(const std::string& text, const std::string& package, std::set<std::string>& done,
+                        std::string& out) {
+  for (const std::string& dep : Dependencies(text, package)) {
     if (!done.insert(dep).second) continue;
     const std::string& dep_text = MsgText(dep);
     out += std::string(80, '=') + "\nMSG: " + dep + "\n" + dep_text;
-    AppendDependencies(dep_text, done, out);
+    AppendDependencies(dep_text, PackageOf(dep), done, out);
   }
 }
 
@@ -195,7 +229,7 @@ std::string Ros2MsgSchema(std::string_view type_name) {
   const std::string& top_text = MsgText(short_name);
   std::string schema = top_text;
   std::set<std::string> done = {short_name};
-  AppendDependencies(top_text, done, schema);
+  AppendDependencies(top_text, PackageOf(short_name), done, schema);
   return schema;
 }
 

@@ -177,6 +177,37 @@ struct WhiskerTruth {
   auto WireFields() { return std::tie(header, tip_robot, deflection_x_rad, deflection_y_rad, in_contact); }
 };
 
+// The RM3 driver's whisker messages, package robominer_msgs as the RM3 defines them
+// [rm3-ros: robominer_msgs/msg/WhiskerArray.msg, Whisker.msg, WhiskerPosInGrid.msg]. Field names
+// are the driver's own, so the units are not in them: they depend on WhiskerArray::representation
+// (io/rm3_whiskers.h).
+struct WhiskerPosInGrid {
+  static constexpr std::string_view kTypeName = "robominer_msgs/msg/WhiskerPosInGrid";
+  uint8_t row_num = 0;  // multiplexer
+  uint8_t col_num = 0;  // sensor on that multiplexer
+  float offset_y = 0;   // the driver's row stagger, in grid columns
+  auto WireFields() { return std::tie(row_num, col_num, offset_y); }
+};
+
+struct Whisker {
+  static constexpr std::string_view kTypeName = "robominer_msgs/msg/Whisker";
+  static constexpr size_t kMinCdrBytes = 19;  // 2 uint8, bool, 4 float32, without padding
+  WhiskerPosInGrid pos;
+  bool has_error = false;
+  float x = 0, y = 0, z = 0;
+  auto WireFields() { return std::tie(pos, has_error, x, y, z); }
+};
+
+struct WhiskerArray {
+  static constexpr std::string_view kTypeName = "robominer_msgs/msg/WhiskerArray";
+  Header header;
+  uint8_t num_mux = 0;
+  uint8_t num_sensors = 0;
+  std::string representation;  // "Spherical" or "Cartesian"
+  std::vector<Whisker> whiskers;
+  auto WireFields() { return std::tie(header, num_mux, num_sensors, representation, whiskers); }
+};
+
 // How one field goes over the wire, by its type: a nested message by its own
 // fields, a std::array as a fixed array, a std::vector as a sequence (of
 // messages, whose least size bounds the count a reader accepts: kMinCdrBytes),

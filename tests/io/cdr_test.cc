@@ -169,6 +169,51 @@ TEST(CdrRoundTripTest, OurMessagesDecodeToWhatWasWritten) {
   EXPECT_EQ(joints_back.velocity, joints.velocity);
 }
 
+TEST(CdrRoundTripTest, TheRm3WhiskerArrayDecodesToWhatWasWritten) {
+  ros::WhiskerArray array;
+  array.header = Header{{7, 8}, ""};
+  array.num_mux = 8;
+  array.num_sensors = 8;
+  array.representation = "Spherical";
+  array.whiskers.resize(2);
+  array.whiskers[1].pos = {3, 4, -0.5f};
+  array.whiskers[1].has_error = true;
+  array.whiskers[1].x = 45.0f;
+  array.whiskers[1].y = -12.5f;
+  array.whiskers[1].z = 51.1f;
+  const auto back = ros::DeserializeMessage<ros::WhiskerArray>(ros::SerializeMessage(array));
+  EXPECT_EQ(back.header.stamp.sec, 7);
+  EXPECT_EQ(back.num_mux, 8);
+  EXPECT_EQ(back.num_sensors, 8);
+  EXPECT_EQ(back.representation, "Spherical");
+  ASSERT_EQ(back.whiskers.size(), 2u);
+  EXPECT_FALSE(back.whiskers[0].has_error);
+  EXPECT_EQ(back.whiskers[1].pos.row_num, 3);
+  EXPECT_EQ(back.whiskers[1].pos.col_num, 4);
+  EXPECT_EQ(back.whiskers[1].pos.offset_y, -0.5f);
+  EXPECT_TRUE(back.whiskers[1].has_error);
+  EXPECT_EQ(back.whiskers[1].x, 45.0f);
+  EXPECT_EQ(back.whiskers[1].y, -12.5f);
+  EXPECT_EQ(back.whiskers[1].z, 51.1f);
+}
+
+TEST(CdrMessageSizeTest, AWhiskerTakes24BytesWithPaddingBeforeOffsetYAndBeforeX) {
+  ros::WhiskerArray array;
+  array.whiskers.resize(1);
+  array.whiskers[0].pos = {1, 2, -0.5f};
+  array.whiskers[0].z = 2.0f;
+  const std::vector<uint8_t> bytes = ros::SerializeMessage(array);
+  // Payload: header (time 8, "" 5) to p13, two uint8 to p15, pad, "" p16..21, pad, count p24..28; the
+  // whisker: two uint8 p28..30, pad, offset_y p32..36, bool p36, pad, x y z p40..52.
+  ASSERT_EQ(bytes.size(), 4u + 52u);
+  EXPECT_EQ(U32At(bytes, 4 + 24), 1u);
+  EXPECT_EQ(bytes[4 + 28], 1);
+  EXPECT_EQ(bytes[4 + 29], 2);
+  float z;
+  std::memcpy(&z, bytes.data() + 4 + 48, sizeof z);
+  EXPECT_EQ(z, 2.0f);
+}
+
 TEST(CdrReaderTest, TruncatedMessageNamesTheOffset) {
   std::vector<uint8_t> bytes = ros::SerializeMessage(MakePoseStamped("map"));
   bytes.resize(26);  // cuts position.x (payload 16..24) short
@@ -207,6 +252,36 @@ TEST(Ros2MsgSchemaTest, OdometrySchemaHasEveryDependencyOnce) {
     EXPECT_EQ(schema.find(line, first + 1), std::string::npos) << dep << " appears twice";
   }
   EXPECT_NE(schema.find("float64 w 1\n"), std::string::npos);
+}
+
+TEST(Ros2MsgSchemaTest, TheRm3WhiskerArraySchemaIsTheRepositorysTextWithItsDependenciesAppended) {
+  const std::string separator = std::string(80, '=') + "\n";
+  EXPECT_EQ(ros::Ros2MsgSchema("robominer_msgs/msg/WhiskerArray"),
+            "std_msgs/Header header\n"
+            "uint8 num_mux\n"
+            "uint8 num_sensors\n"
+            "string representation\n"
+            "Whisker[] whiskers\n" +
+                separator +
+                "MSG: std_msgs/Header\n"
+                "builtin_interfaces/Time stamp\n"
+                "string frame_id\n" +
+                separator +
+                "MSG: builtin_interfaces/Time\n"
+                "int32 sec\n"
+                "uint32 nanosec\n" +
+                separator +
+                "MSG: robominer_msgs/Whisker\n"
+                "WhiskerPosInGrid pos\n"
+                "bool has_error\n"
+                "float32 x\n"
+                "float32 y\n"
+                "float32 z\n" +
+                separator +
+                "MSG: robominer_msgs/WhiskerPosInGrid\n"
+                "uint8 row_num\n"
+                "uint8 col_num\n"
+                "float32 offset_y\n");
 }
 
 TEST(Ros2MsgSchemaTest, UnknownTypeThrows) {

@@ -1,0 +1,73 @@
+#include "io/rm3_whiskers.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "common/option_rules.h"
+
+namespace wb {
+
+Rm3Representation ParseRm3Representation(const std::string& name) {
+  if (name == "spherical") return Rm3Representation::kSpherical;
+  if (name == "cartesian") return Rm3Representation::kCartesian;
+  throw std::invalid_argument("unknown RM3 whisker representation '" + name + "'; expected spherical or cartesian");
+}
+
+std::string Rm3RepresentationName(Rm3Representation representation) {
+  return representation == Rm3Representation::kSpherical ? "Spherical" : "Cartesian";
+}
+
+bool Rm3WhiskersRateIsValid(double sensor_rate_hz, std::string* why) {
+  const double frames_per_period = sensor_rate_hz * (kRm3WhiskersPeriodNs * 1e-9);
+  return Require(frames_per_period >= 1.0 && std::abs(frames_per_period - std::round(frames_per_period)) <= 1e-9,
+                 "sensor_rate_hz must be a multiple of 20 Hz, so that frames fall on the RM3 driver's 50 ms "
+                 "/whiskers steps (e.g. 20, 100 or 200 Hz), got " +
+                     NumberText(sensor_rate_hz),
+                 why);
+}
+
+std::array<float, 3> Rm3WhiskerValues(const std::array<int16_t, 3>& reading_lsb, Rm3Representation representation) {
+  constexpr double kDegPerRad = 180.0 / M_PI;
+  const double x = reading_lsb[0], y = reading_lsb[1], z = reading_lsb[2];
+  if (representation == Rm3Representation::kSpherical) {
+    // The driver's sign flip tests the third value, here |B| >= 0: it never applies.
+    return {static_cast<float>(std::atan2(y, x) * kDegPerRad),
+            static_cast<float>(std::atan2(z, std::hypot(x, y)) * kDegPerRad),
+            static_cast<float>(kRm3MilliTeslaPerLsb * std::sqrt(x * x + y * y + z * z))};
+  }
+  // "results are according to sensor reference frame if the third value is non-negative".
+  const double sign = z < 0 ? -1.0 : 1.0;
+  return {static_cast<float>(sign * x * kRm3MilliTeslaPerLsb), static_cast<float>(sign * y * kRm3MilliTeslaPerLsb),
+          static_cast<float>(sign * z * kRm3MilliTeslaPerLsb)};
+}
+
+Rm3WhiskerArrayBuilder::Rm3WhiskerArrayBuilder(Rm3Representation representation)
+    : representation_(representation) {}
+
+ros::WhiskerArray Rm3WhiskerArrayBuilder::Build(const ros::Time& stamp,
+                                                const std::array<std::array<int16_t, 3>, kNumWhiskers>& readings_lsb) {
+  ros::WhiskerArray message;
+  message.header = {stamp, ""};
+  message.num_mux = kNumArrays;
+  message.num_sensors = kWhiskersPerArray;
+  message.representation = Rm3RepresentationName(representation_);
+  for (int i = 0; i < kNumWhiskers; ++i) {
+    const std::array<int16_t, 3>& reading = readings_lsb[i];
+    const bool zero = reading[0] == 0 && reading[1] == 0 && reading[2] == 0;
+    zero_reads_[i] = zero ? std::min(zero_reads_[i] + 1, kRm3ZeroReadsToError) : 0;
+    ros::Whisker whisker;
+    whisker.pos.row_num = static_cast<uint8_t>(ArrayOf(i));
+    whisker.pos.col_num = static_cast<uint8_t>(ColumnOf(i));
+    whisker.pos.offset_y = ArrayOf(i) % 2 != 0 ? -0.5f : 0.0f;  // the driver's constant, not our geometry
+    whisker.has_error = zero_reads_[i] >= kRm3ZeroReadsToError;
+    const std::array<float, 3> values = Rm3WhiskerValues(reading, representation_);
+    whisker.x = values[0];
+    whisker.y = values[1];
+    whisker.z = values[2];
+    message.whiskers.push_back(whisker);
+  }
+  return message;
+}
+
+}  // namespace wb

@@ -194,7 +194,8 @@ DatasetWriter::DatasetWriter(const std::string& final_path, const DatasetInfo& i
       // The pid keeps concurrent runs writing the same dataset apart; only
       // the name differs between runs, never the content.
       temp_path_(final_path + ".partial-" + std::to_string(::getpid())),
-      info_(info) {
+      info_(info),
+      rm3_whiskers_(info.rm3_representation) {
   if (info_.library.empty()) {
     throw std::runtime_error(
         "DatasetWriter: DatasetInfo::library is empty; expected the writer's "
@@ -206,6 +207,9 @@ DatasetWriter::DatasetWriter(const std::string& final_path, const DatasetInfo& i
                                "' is reserved for the writer (docs/dataset.md)");
     }
   }
+
+  std::string why;
+  if (!Rm3WhiskersRateIsValid(info_.sensor_rate_hz, &why)) throw std::runtime_error("DatasetWriter: " + why);
 
   file_.open(temp_path_, std::ios::binary | std::ios::trunc);
   if (!file_) {
@@ -227,6 +231,7 @@ DatasetWriter::DatasetWriter(const std::string& final_path, const DatasetInfo& i
     channels_.tf_static = AddTopic("/tf_static", ros::TFMessage::kTypeName, kTransientLocalQos);
     channels_.hall = AddTopic("/whiskers/hall", ros::HallReadings::kTypeName, "");
     channels_.truth = AddTopic("/whiskers/truth", ros::WhiskerTruth::kTypeName, "");
+    channels_.rm3_whiskers = AddTopic("/whiskers", ros::WhiskerArray::kTypeName, "");
     WriteMetadata();
   } catch (...) {
     file_.close();
@@ -304,6 +309,8 @@ void DatasetWriter::Write(const SimFrame& frame) {
   Publish(channels_.tf, t, OdometryTransforms(frame, stamp));
   Publish(channels_.hall, t, HallMessage(frame, stamp, info_.hall_lsb_mT));
   Publish(channels_.truth, t, WhiskerTruthMessage(frame, stamp));
+  // The driver's cycle: the frames on its 50 ms steps (every frame period divides 50 ms, checked above).
+  if (t % kRm3WhiskersPeriodNs == 0) Publish(channels_.rm3_whiskers, t, rm3_whiskers_.Build(stamp, frame.hall_lsb));
 }
 
 void DatasetWriter::Close() {

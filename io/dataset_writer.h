@@ -19,6 +19,7 @@
 #include <string>
 
 #include "io/mcap_writer.h"
+#include "io/rm3_whiskers.h"
 #include "robot_model/sim_frame.h"
 #include "whisker_model/whisker_layout.h"
 
@@ -34,6 +35,8 @@ struct DatasetInfo {
   std::array<WhiskerMount, kNumWhiskers>
       mounts{};                // whisker geometry, also published on /tf_static
   float hall_lsb_mT = 0.098f;  // TLV493D field per LSB (12-bit readout)
+  // Of the RM3 driver's /whiskers: its default [rm3-ros: robominer_drivers/src/Whiskers_MUX_node.cpp, main()].
+  Rm3Representation rm3_representation = Rm3Representation::kSpherical;
   std::string library;         // writer name and version, e.g. "whiskerbench 0.1.0"; required
   // Further provenance (parameters, git revision...). Keys must not clash
   // with the keys the writer sets itself (docs/dataset.md).
@@ -45,7 +48,8 @@ class DatasetWriter {
   // Creates '<final_path>.partial-<pid>' and writes the header, schemas,
   // channels and the metadata record. Throws std::runtime_error
   // ("cannot create '<path>': <reason>") if the file cannot be created, or
-  // if 'info' is invalid. 'compression' is the chunk compression of
+  // if 'info' is invalid (a sensor rate off the RM3 driver's 50 ms steps among them,
+  // Rm3WhiskersRateIsValid). 'compression' is the chunk compression of
   // McapWriterOptions ("zstd", "lz4" or "" for none; the writer's default
   // unless given): it changes the file's bytes, never what it holds.
   DatasetWriter(const std::string& final_path, const DatasetInfo& info,
@@ -57,7 +61,8 @@ class DatasetWriter {
   DatasetWriter& operator=(const DatasetWriter&) = delete;
 
   // Records one frame on every topic; /tf_static goes out with the first
-  // frame. Stamps must be >= 0 and non-decreasing.
+  // frame, /whiskers with the frames on multiples of 50 ms. Stamps must be >= 0
+  // and non-decreasing.
   void Write(const SimFrame& frame);
 
   // Finishes the MCAP file, checks that every byte reached the disk and
@@ -76,7 +81,7 @@ class DatasetWriter {
 
   struct Channels {
     uint16_t ground_truth_odom = 0, odom = 0, imu = 0, screw_joint_states = 0, screw_command = 0,
-             tf = 0, tf_static = 0, hall = 0, truth = 0;
+             tf = 0, tf_static = 0, hall = 0, truth = 0, rm3_whiskers = 0;
   };
 
   std::string final_path_;
@@ -86,6 +91,7 @@ class DatasetWriter {
   std::unique_ptr<McapWriter> mcap_;
   std::map<std::string, uint16_t, std::less<>> schema_ids_;  // type name -> schema id
   Channels channels_;
+  Rm3WhiskerArrayBuilder rm3_whiskers_;
   std::map<uint16_t, uint32_t> next_sequence_;  // channel -> Message sequence number
   std::optional<int64_t> last_stamp_ns_;
   bool closed_ = false;

@@ -155,9 +155,10 @@ TEST_F(DatasetWriterTest, HasTheDocumentedTopicsTypesAndCounts) {
       {"/tf_static", "tf2_msgs/msg/TFMessage"},
       {"/whiskers/hall", "whiskerbench_msgs/msg/HallReadings"},
       {"/whiskers/truth", "whiskerbench_msgs/msg/WhiskerTruth"},
+      {"/whiskers", "robominer_msgs/msg/WhiskerArray"},
   };
   ASSERT_EQ(reader.channels().size(), expected_types.size());
-  EXPECT_EQ(reader.schemas().size(), 6u) << "one schema per type";
+  EXPECT_EQ(reader.schemas().size(), 7u) << "one schema per type";
   const McapStatistics& stats = reader.statistics().value();
   for (const auto& [topic, type] : expected_types) {
     const McapChannel& channel = reader.ChannelByTopic(topic);
@@ -166,9 +167,9 @@ TEST_F(DatasetWriterTest, HasTheDocumentedTopicsTypesAndCounts) {
     EXPECT_EQ(schema.encoding, "ros2msg") << topic;
     EXPECT_EQ(schema.data, ros::Ros2MsgSchema(type)) << topic;
     EXPECT_EQ(channel.message_encoding, "cdr") << topic;
-    EXPECT_EQ(stats.channel_message_counts.at(channel.id),
-              topic == "/tf_static" ? 1u : uint64_t{kFrames})
-        << topic;
+    // /whiskers: the frames on 50 ms steps, every 5th of 100 Hz.
+    const uint64_t expected_count = topic == "/tf_static" ? 1u : topic == "/whiskers" ? kFrames / 5 : kFrames;
+    EXPECT_EQ(stats.channel_message_counts.at(channel.id), expected_count) << topic;
   }
   EXPECT_NE(
       reader.ChannelByTopic("/tf_static").metadata.at("offered_qos_profiles").find("durability: 1"),
@@ -255,6 +256,49 @@ TEST_F(DatasetWriterTest, MessagesCarryTheFrameValues) {
   EXPECT_EQ(whiskers.deflection_y_rad[10], static_cast<float>(frame.deflection_rad[10].y()));
   EXPECT_EQ(whiskers.in_contact[5], frame.in_contact[5]);
   EXPECT_EQ(whiskers.in_contact[6], frame.in_contact[6]);
+}
+
+TEST_F(DatasetWriterTest, Rm3WhiskersGoOutEvery50MsWithTheReadingsOfThatFrame) {
+  const fs::path path = dir_ / "run.mcap";
+  WriteDataset(path, 11);
+  const std::vector<McapMessage> messages = McapReader(path.string()).ReadMessages("/whiskers");
+  ASSERT_EQ(messages.size(), 3u);  // 0, 50 and 100 ms
+  EXPECT_EQ(messages[1].log_time_ns, 50'000'000u);
+  EXPECT_EQ(messages[2].log_time_ns, 100'000'000u);
+  const auto whiskers = ros::DeserializeMessage<ros::WhiskerArray>(messages[1].data);
+  EXPECT_EQ(whiskers.header.stamp.nanosec, 50'000'000u);
+  EXPECT_EQ(whiskers.representation, "Spherical");
+  ASSERT_EQ(whiskers.whiskers.size(), size_t{kNumWhiskers});
+  const std::array<float, 3> expected =
+      Rm3WhiskerValues(MakeSyntheticFrame(5).hall_lsb[13], Rm3Representation::kSpherical);
+  EXPECT_EQ(whiskers.whiskers[13].x, expected[0]);
+  EXPECT_EQ(whiskers.whiskers[13].y, expected[1]);
+  EXPECT_EQ(whiskers.whiskers[13].z, expected[2]);
+}
+
+TEST_F(DatasetWriterTest, Rm3WhiskersAreCartesianWhenTheInfoSaysSo) {
+  DatasetInfo info = MakeSyntheticDatasetInfo();
+  info.rm3_representation = Rm3Representation::kCartesian;
+  DatasetWriter writer((dir_ / "run.mcap").string(), info);
+  writer.Write(MakeSyntheticFrame(0));
+  writer.Close();
+  const auto whiskers = ros::DeserializeMessage<ros::WhiskerArray>(
+      McapReader((dir_ / "run.mcap").string()).ReadMessages("/whiskers").at(0).data);
+  EXPECT_EQ(whiskers.representation, "Cartesian");
+  EXPECT_FLOAT_EQ(whiskers.whiskers[0].z, static_cast<float>(1000 * 0.098));  // bz_lsb 1000 + i
+}
+
+TEST_F(DatasetWriterTest, ASensorRateOffTheRm3Drivers50MsStepsIsRefusedBeforeAnyFileExists) {
+  DatasetInfo info = MakeSyntheticDatasetInfo();
+  info.sensor_rate_hz = 50;
+  try {
+    DatasetWriter((dir_ / "run.mcap").string(), info);
+    FAIL() << "expected a throw";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "DatasetWriter: sensor_rate_hz must be a multiple of 20 Hz, so that frames fall on the "
+                           "RM3 driver's 50 ms /whiskers steps (e.g. 20, 100 or 200 Hz), got 50");
+  }
+  EXPECT_EQ(FilesInDir(), 0u);
 }
 
 TEST_F(DatasetWriterTest, MetadataRecordsProvenanceAndLayout) {

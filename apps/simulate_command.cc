@@ -25,6 +25,7 @@ struct SimulateArgs {
   SimulationOptions options;
   std::string output;
   std::string readout = "12bit";
+  std::string rm3_representation = "spherical";  // the RM3 driver's default
   std::string compression = "zstd";  // McapWriterOptions' default
   std::string place;
   std::string mast_faults;
@@ -45,6 +46,7 @@ void RunSimulate(SimulateArgs& args) {
   }
   SimulationOptions& options = args.options;
   options.hall.fast_8bit_readout = args.readout == "8bit";
+  options.rm3_representation = ParseRm3Representation(args.rm3_representation);
   options.mast_faults = ParseSensorFaultPlan(args.mast_faults, args.mast_fault_seed);
   if (args.random_mast_faults > 0) {
     std::vector<int> every_whisker(kNumWhiskers);
@@ -112,10 +114,16 @@ void AddSimulateCommand(CLI::App& app) {
       ->check(CLI::IsMember({"none", "zstd", "lz4"}))
       ->capture_default_str();
   cmd->add_option("--rate", args->options.sensor_rate_hz,
-                  "Sensor frame rate in Hz (the real RM3 driver publishes at 20)")
+                  "Sensor frame rate in Hz: a multiple of 20 (the real RM3 driver publishes at 20) that divides "
+                  "the 1 kHz physics rate")
       ->capture_default_str();
   cmd->add_option("--readout", args->readout, "TLV493D readout: 12bit, or 8bit (the RM3 fast mode)")
       ->check(CLI::IsMember({"12bit", "8bit"}))
+      ->capture_default_str();
+  cmd->add_option("--rm3-representation", args->rm3_representation,
+                  "Representation of the RM3 driver's /whiskers (robominer_msgs/msg/WhiskerArray, 20 Hz): spherical "
+                  "(azimuth and elevation in degrees, |B| in mT; the driver's default) or cartesian (B in mT)")
+      ->check(CLI::IsMember({"spherical", "cartesian"}))
       ->capture_default_str();
   cmd->add_option("--floor-roughness", args->options.arena.floor.roughness_stddev_m,
                   "Standard deviation of a seeded heightfield floor in metres (0 = flat; up to 5 mm, "

@@ -252,6 +252,7 @@ nlohmann::json SimulationOptionsToJson(const SimulationOptions& o) {
                {"polarization_T", o.hall_geometry.magnet.polarization_T},
                {"pivot_to_magnet_centre_m", o.hall_geometry.pivot_to_magnet_centre_m},
                {"magnet_to_sensor_gap_m", o.hall_geometry.magnet_to_sensor_gap_m}};
+  j["rm3_whiskers"] = {{"representation", Rm3RepresentationName(o.rm3_representation)}};
   j["odometry"] = {{"encoder_noise_rpm", o.odometry.encoder_noise_rpm},
                    {"gyro_noise_density_radps_sqrt_hz", o.odometry.gyro_noise_density_radps_sqrt_hz},
                    {"gyro_random_walk_radps2_sqrt_hz", o.odometry.gyro_random_walk_radps2_sqrt_hz},

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/rm3_whiskers.h"
 #include "physics/arena.h"
 #include "physics/world.h"
 #include "robot_model/odometry.h"
@@ -36,6 +37,8 @@ struct SimulationOptions {
   // Broken and stuck masts (mechanical kinds of sensor_faults.h only), each
   // from its start time on; recorded in the dataset's parameters.
   SensorFaultPlan mast_faults;
+  // Representation of the RM3 driver's /whiskers in the dataset; recorded in its parameters.
+  Rm3Representation rm3_representation = Rm3Representation::kSpherical;
   // Stop after this much simulated time (0 = run the whole track); for smoke
   // tests and quick looks.
   double max_duration_s = 0.0;

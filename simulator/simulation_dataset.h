@@ -20,6 +20,7 @@ inline DatasetInfo MakeDatasetInfo(const SimulationOptions& options, const std::
   info.sensor_rate_hz = options.sensor_rate_hz;
   info.mounts = MakeRm3WhiskerLayout(options.robot.layout);
   info.hall_lsb_mT = static_cast<float>(options.hall.lsb_mT);
+  info.rm3_representation = options.rm3_representation;
   info.library = library;
   info.metadata["parameters"] = SimulationOptionsToJson(options).dump();
   return info;

@@ -9,8 +9,14 @@ add_test(NAME cli.unwritable_output_is_rejected
          COMMAND ${expect_failure} "cannot create '/nonexistent-dir/out.mcap" $<TARGET_FILE:whiskerbench> simulate --duration 1 -o /nonexistent-dir/out.mcap)
 add_test(NAME cli.unknown_compression_is_rejected
          COMMAND ${expect_failure} "--compression: xz not in {none,zstd,lz4}" $<TARGET_FILE:whiskerbench> simulate --compression xz -o ${CMAKE_CURRENT_BINARY_DIR}/never.mcap)
+add_test(NAME cli.rate_off_the_rm3_drivers_50ms_steps_is_rejected
+         COMMAND ${expect_failure} "sensor_rate_hz must be a multiple of 20 Hz, so that frames fall on the RM3 driver's 50 ms /whiskers steps (e.g. 20, 100 or 200 Hz), got 50"
+                 $<TARGET_FILE:whiskerbench> simulate --rate 50 --duration 1 -o ${CMAKE_CURRENT_BINARY_DIR}/never.mcap)
+add_test(NAME cli.unknown_rm3_representation_is_rejected
+         COMMAND ${expect_failure} "--rm3-representation: polar not in {spherical,cartesian}" $<TARGET_FILE:whiskerbench> simulate --rm3-representation polar -o ${CMAKE_CURRENT_BINARY_DIR}/never.mcap)
 set_tests_properties(cli.unknown_track_is_rejected cli.fewer_than_one_loop_is_rejected cli.unwritable_output_is_rejected
-                     cli.unknown_compression_is_rejected PROPERTIES LABELS unit)
+                     cli.unknown_compression_is_rejected cli.rate_off_the_rm3_drivers_50ms_steps_is_rejected
+                     cli.unknown_rm3_representation_is_rejected PROPERTIES LABELS unit)
 
 set(simulated ${CMAKE_CURRENT_BINARY_DIR}/simulated_line.mcap)
 add_test(NAME cli.simulate_writes_a_dataset
@@ -23,6 +29,17 @@ if(NODE_EXECUTABLE AND EXISTS ${WB_NODE_TESTS_DIR}/node_modules)
            COMMAND ${NODE_EXECUTABLE} ${WB_NODE_TESTS_DIR}/read_dataset.mjs ${simulated} zstd)  # the default
   set_tests_properties(cli.independent_reader_opens_a_simulated_dataset PROPERTIES
                        FIXTURES_REQUIRED simulated_dataset LABELS integration)
+  # The other representation of the RM3 driver's /whiskers, checked against the raw readings.
+  set(cartesian ${CMAKE_CURRENT_BINARY_DIR}/simulated_line_cartesian.mcap)
+  add_test(NAME cli.simulate_writes_cartesian_rm3_whiskers
+           COMMAND $<TARGET_FILE:whiskerbench> simulate --track line --duration 3 --rm3-representation cartesian
+                   --quiet -o ${cartesian})
+  set_tests_properties(cli.simulate_writes_cartesian_rm3_whiskers PROPERTIES FIXTURES_SETUP cartesian_dataset
+                       LABELS integration)
+  add_test(NAME cli.independent_reader_opens_cartesian_rm3_whiskers
+           COMMAND ${NODE_EXECUTABLE} ${WB_NODE_TESTS_DIR}/read_dataset.mjs ${cartesian} zstd Cartesian)
+  set_tests_properties(cli.independent_reader_opens_cartesian_rm3_whiskers PROPERTIES
+                       FIXTURES_REQUIRED cartesian_dataset LABELS integration)
 else()
   message(STATUS "cli.independent_reader_opens_a_simulated_dataset skipped: node or tests/node/node_modules missing")
 endif()

@@ -8,6 +8,7 @@
 // Exits non-zero on failure.
 //
 // Usage: node read_dataset.mjs <file.mcap> [expected chunk compression: none, zstd or lz4]
+//                              [expected /whiskers representation: Spherical or Cartesian]
 
 import { McapIndexedReader, McapStreamReader } from "@mcap/core";
 import { parse } from "@foxglove/rosmsg";
@@ -17,12 +18,13 @@ import * as zstd from "@foxglove/wasm-zstd";
 import lz4 from "@foxglove/wasm-lz4";
 
 const kNumWhiskers = 64;
+const kRm3PeriodNs = 50000000n;  // the RM3 driver's 20 Hz
 const failures = [];
 function check(condition, what) {
   if (!condition) failures.push(what);
 }
 
-async function main(path, expectedCompression) {
+async function main(path, expectedCompression, expectedRepresentation) {
   // The wasm modules load asynchronously; decompress fails before they have.
   await Promise.all([zstd.isLoaded, lz4.isLoaded]);
   const decompressHandlers = {
@@ -65,6 +67,7 @@ async function main(path, expectedCompression) {
     byTopic.set(channel.topic, { channel, count: 0, first: undefined });
   }
   const decodedSchemas = new Set();
+  const rm3 = { messages: [], hallByStamp: new Map() };  // /whiskers, and /whiskers/hall on its 50 ms steps
   for await (const message of indexed.readMessages({ validateCrcs: true })) {
     const channel = indexed.channelsById.get(message.channelId);
     const entry = byTopic.get(channel.topic);
@@ -74,6 +77,8 @@ async function main(path, expectedCompression) {
     entry.count += 1;
     const stamp = BigInt(decoded.header?.stamp?.sec ?? decoded.transforms[0].header.stamp.sec) * 1000000000n +
                   BigInt(decoded.header?.stamp?.nanosec ?? decoded.transforms[0].header.stamp.nanosec);
+    if (channel.topic === "/whiskers") rm3.messages.push({ stamp, decoded });
+    if (channel.topic === "/whiskers/hall" && stamp % kRm3PeriodNs === 0n) rm3.hallByStamp.set(stamp, decoded);
     check(stamp === message.logTime && message.logTime === message.publishTime,
           `${channel.topic}: header stamp ${stamp}, log_time ${message.logTime}, publish_time ${message.publishTime} differ`);
   }
@@ -143,6 +148,12 @@ async function main(path, expectedCompression) {
   }
   const layout = JSON.parse(entries.get("whisker_layout") ?? "{}");
   check(layout.whiskers?.length === kNumWhiskers, "metadata whisker_layout does not list 64 whiskers");
+  // The representation the run's parameters chose; a dataset without parameters has the driver's default.
+  const parameters = JSON.parse(entries.get("parameters") ?? "{}");
+  const representation = parameters.rm3_whiskers?.representation ?? "Spherical";
+  check(expectedRepresentation === undefined || representation === expectedRepresentation,
+        `parameters say the /whiskers representation is '${representation}', expected '${expectedRepresentation}'`);
+  checkRm3Whiskers(rm3, representation);
 
   await handle.close();
 
@@ -154,13 +165,49 @@ async function main(path, expectedCompression) {
   }
 }
 
+// /whiskers (robominer_msgs/msg/WhiskerArray) as the RM3 driver publishes it (docs/dataset.md): every
+// 50 ms, 8 x 8 sensors by row and column, odd rows offset by -0.5, and x, y, z from the raw readings of
+// /whiskers/hall at the same stamp in the recorded representation.
+function checkRm3Whiskers({ messages, hallByStamp }, representation) {
+  check(messages.length > 0, "/whiskers: no messages");
+  messages.forEach(({ stamp, decoded }, n) => {
+    check(stamp === BigInt(n) * kRm3PeriodNs, `/whiskers message ${n}: stamp ${stamp} ns, expected ${n} x 50 ms`);
+    check(decoded.num_mux === 8 && decoded.num_sensors === 8, `/whiskers at ${stamp}: num_mux/num_sensors`);
+    check(decoded.representation === representation,
+          `/whiskers at ${stamp}: representation '${decoded.representation}', expected '${representation}'`);
+    check(decoded.whiskers.length === kNumWhiskers, `/whiskers at ${stamp}: ${decoded.whiskers.length} whiskers`);
+    const hall = hallByStamp.get(stamp);
+    check(hall !== undefined, `/whiskers at ${stamp}: no /whiskers/hall message at that stamp`);
+    decoded.whiskers.forEach((w, i) => {
+      const row = Math.floor(i / 8);
+      check(w.pos.row_num === row && w.pos.col_num === i % 8 && w.pos.offset_y === (row % 2 === 1 ? -0.5 : 0),
+            `/whiskers at ${stamp}: whisker ${i} at row ${w.pos.row_num}, col ${w.pos.col_num}, offset ${w.pos.offset_y}`);
+      check(typeof w.has_error === "boolean", `/whiskers at ${stamp}: whisker ${i} has_error is not a bool`);
+      if (hall === undefined) return;
+      const expected = rm3Values(hall.bx_lsb[i], hall.by_lsb[i], hall.bz_lsb[i], representation);
+      const close = [w.x, w.y, w.z].every((v, k) => Math.abs(v - expected[k]) <= 1e-4 * Math.max(1, Math.abs(expected[k])));
+      check(close, `/whiskers at ${stamp}: whisker ${i} is ${[w.x, w.y, w.z]}, expected ${expected}`);
+    });
+  });
+}
+
+// The driver's x, y, z from raw LSB [rm3-ros: Whiskers_MUX_node.cpp, Tlv493d.cpp]: 0.098 mT per LSB.
+function rm3Values(x, y, z, representation) {
+  const deg = 180 / Math.PI;
+  if (representation === "Spherical") {
+    return [Math.atan2(y, x) * deg, Math.atan2(z, Math.hypot(x, y)) * deg, 0.098 * Math.hypot(x, y, z)];
+  }
+  const sign = z < 0 ? -1 : 1;
+  return [sign * x * 0.098, sign * y * 0.098, sign * z * 0.098];
+}
+
 const path = process.argv[2];
 if (!path) {
-  console.error("usage: node read_dataset.mjs <file.mcap> [none|zstd|lz4]");
+  console.error("usage: node read_dataset.mjs <file.mcap> [none|zstd|lz4] [Spherical|Cartesian]");
   process.exit(2);
 }
 try {
-  await main(path, process.argv[3]);
+  await main(path, process.argv[3], process.argv[4]);
 } catch (error) {
   failures.push(`exception: ${error?.stack ?? error}`);
 }

@@ -85,12 +85,15 @@ TEST(Rm3WhiskerArrayBuilderTest, FlagsASensorAfterFiveAllZeroReadsUntilItReadsAn
 }
 
 TEST(Rm3WhiskersRateTest, RatesWhoseFramesFallOnEvery50MsStepAreValid) {
-  for (double rate_hz : {20.0, 40.0, 100.0, 200.0, 1000.0}) EXPECT_TRUE(Rm3WhiskersRateIsValid(rate_hz, nullptr)) << rate_hz;
+  for (double rate_hz : {20.0, 40.0, 100.0, 200.0, 1000.0}) {
+    EXPECT_TRUE(Rm3WhiskersRateIsValid(rate_hz, nullptr)) << rate_hz;
+  }
 }
 
 TEST(Rm3WhiskersRateTest, OtherRatesAreRefusedWithTheRule) {
   for (const auto& [rate_hz, text] :
-       {std::pair{10.0, "10"}, std::pair{50.0, "50"}, std::pair{25.0, "25"}, std::pair{0.0, "0"}, std::pair{-20.0, "-20"}}) {
+       {std::pair{10.0, "10"}, std::pair{50.0, "50"}, std::pair{25.0, "25"}, std::pair{0.0, "0"},
+        std::pair{-20.0, "-20"}}) {
     std::string why;
     EXPECT_FALSE(Rm3WhiskersRateIsValid(rate_hz, &why));
     EXPECT_EQ(why, std::string("sensor_rate_hz must be a multiple of 20 Hz, so that frames fall on the RM3 driver's "

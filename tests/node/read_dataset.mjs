@@ -181,11 +181,14 @@ function checkRm3Whiskers({ messages, hallByStamp }, representation) {
     decoded.whiskers.forEach((w, i) => {
       const row = Math.floor(i / 8);
       check(w.pos.row_num === row && w.pos.col_num === i % 8 && w.pos.offset_y === (row % 2 === 1 ? -0.5 : 0),
-            `/whiskers at ${stamp}: whisker ${i} at row ${w.pos.row_num}, col ${w.pos.col_num}, offset ${w.pos.offset_y}`);
+            `/whiskers at ${stamp}: whisker ${i} at row ${w.pos.row_num}, col ${w.pos.col_num}, ` +
+            `offset ${w.pos.offset_y}`);
       check(typeof w.has_error === "boolean", `/whiskers at ${stamp}: whisker ${i} has_error is not a bool`);
       if (hall === undefined) return;
       const expected = rm3Values(hall.bx_lsb[i], hall.by_lsb[i], hall.bz_lsb[i], representation);
-      const close = [w.x, w.y, w.z].every((v, k) => Math.abs(v - expected[k]) <= 1e-4 * Math.max(1, Math.abs(expected[k])));
+      // float32 against double: a relative 1e-4 is far above its rounding, far below any slip.
+      const close = [w.x, w.y, w.z].every(
+          (v, k) => Math.abs(v - expected[k]) <= 1e-4 * Math.max(1, Math.abs(expected[k])));
       check(close, `/whiskers at ${stamp}: whisker ${i} is ${[w.x, w.y, w.z]}, expected ${expected}`);
     });
   });

@@ -184,7 +184,8 @@ bool SimulationOptions::IsValid(std::string* why) const {
   const double ratio = 1.0 / (sensor_rate_hz * world.dt_s);
   return Require(ratio >= 1.0 && std::abs(ratio - std::round(ratio)) <= 1e-9,
                  "sensor_rate_hz must divide the physics rate " + NumberText(1.0 / world.dt_s) +
-                     " Hz (e.g. 100, 50, 20 or 10 Hz), got " + NumberText(sensor_rate_hz),
+                     " Hz (e.g. 20, 100 or 200 Hz: a multiple of the RM3 driver's 20 Hz), got " +
+                     NumberText(sensor_rate_hz),
                  why) &&
          RequireNotNegative(max_duration_s, "max_duration_s", why) &&
          MastFaultsAreValid(mast_faults, why);

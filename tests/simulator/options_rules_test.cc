@@ -108,7 +108,8 @@ INSTANTIATE_TEST_SUITE_P(
         Broken<SimulationOptions>("SensorRateMustBePositive", [](SimulationOptions* o) { o->sensor_rate_hz = 0.0; },
                                   "sensor_rate_hz must be positive, got 0"),
         Broken<SimulationOptions>("SensorRateMustDivideThePhysicsRate", [](SimulationOptions* o) { o->sensor_rate_hz = 30.0; },
-                                  "sensor_rate_hz must divide the physics rate 1000 Hz (e.g. 100, 50, 20 or 10 Hz), got 30"),
+                                  "sensor_rate_hz must divide the physics rate 1000 Hz (e.g. 20, 100 or 200 Hz: a "
+                                  "multiple of the RM3 driver's 20 Hz), got 30"),
         Broken<SimulationOptions>("DurationMustNotBeNegative", [](SimulationOptions* o) { o->max_duration_s = -1.0; },
                                   "max_duration_s must not be negative, got -1"),
         Broken<SimulationOptions>("MastFaultsDropNoFrames", [](SimulationOptions* o) { o->mast_faults.dropped_frame_fraction = 0.02; },

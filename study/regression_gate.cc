@@ -180,13 +180,13 @@ nlohmann::json ToJson(const RegressionReport& report) {
   nlohmann::json regressed = nlohmann::json::array();
   for (const CellRegression& r : report.regressed) {
     nlohmann::json cell = CellJson(r.cell);
-    cell["baseline_est_rmse_m"] = r.baseline_est_rmse_m;
-    cell["est_rmse_m"] = r.est_rmse_m;
-    cell["est_rmse_change_pct"] = r.est_rmse_change_pct;
-    cell["baseline_closures_false"] = r.baseline_closures_false;
-    cell["closures_false"] = r.closures_false;
-    cell["rmse_regressed"] = r.rmse_regressed;
-    cell["closures_regressed"] = r.closures_regressed;
+    cell.update({{"baseline_est_rmse_m", r.baseline_est_rmse_m},
+                 {"est_rmse_m", r.est_rmse_m},
+                 {"est_rmse_change_pct", r.est_rmse_change_pct},
+                 {"baseline_closures_false", r.baseline_closures_false},
+                 {"closures_false", r.closures_false},
+                 {"rmse_regressed", r.rmse_regressed},
+                 {"closures_regressed", r.closures_regressed}});
     regressed.push_back(cell);
   }
   return {{"baseline", report.options.baseline_path},

@@ -17,4 +17,7 @@ void AddEstimatorsCommand(CLI::App& app);
 void AddMergeCommand(CLI::App& app);
 void AddScoreCommand(CLI::App& app);
 
+// --exec-timeout, which replay and study share (ReplayOptions::exec_reply_timeout_s).
+void AddExecTimeoutOption(CLI::App* cmd, double* reply_timeout_s);
+
 }  // namespace wb

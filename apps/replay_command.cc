@@ -77,6 +77,13 @@ void RunReplayCommand(ReplayArgs& args) {
 
 }  // namespace
 
+void AddExecTimeoutOption(CLI::App* cmd, double* reply_timeout_s) {
+  cmd->add_option("--exec-timeout", *reply_timeout_s,
+                  "Seconds an external estimator may take to answer one line before it is stopped")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+}
+
 void AddReplayCommand(CLI::App& app) {
   auto args = std::make_shared<ReplayArgs>();
   CLI::App* cmd = app.add_subcommand(
@@ -93,10 +100,7 @@ void AddReplayCommand(CLI::App& app) {
                   "Estimator: odometry, thesis, core, or exec:COMMAND for a program that speaks the bench's line "
                   "protocol (docs/external_estimators.md)")
       ->capture_default_str();
-  cmd->add_option("--exec-timeout", args->options.exec_reply_timeout_s,
-                  "Seconds an external estimator may take to answer one line before it is stopped")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  AddExecTimeoutOption(cmd, &args->options.exec_reply_timeout_s);
   cmd->add_option("--slam-params", args->estimator_parameters,
                   "Overrides of the estimator's parameters: a JSON object, inline or in a file");
   cmd->add_option("--voxel", args->options.map_voxel_size_m, "Map voxel size in metres")

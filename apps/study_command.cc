@@ -199,10 +199,7 @@ void AddStudyCommand(CLI::App& app) {
   cmd->add_option("--estimators", args->estimators,
                   "Estimators to compare, separated by commas: odometry, thesis, core, exec:COMMAND (an external "
                   "estimator, docs/external_estimators.md) (default: odometry,thesis,core)");
-  cmd->add_option("--exec-timeout", args->options.replay.exec_reply_timeout_s,
-                  "Seconds an external estimator may take to answer one line before it is stopped")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  AddExecTimeoutOption(cmd, &args->options.replay.exec_reply_timeout_s);
   cmd->add_option("--loops", args->options.loops, "Loops per track (default: 3; final: 5)");
   cmd->add_option("--seeds", args->seeds,
                   "Dataset seeds: a range, a list or both, e.g. 100-119 or 1,2,5 (default: --seed; phase 2: 5 from "

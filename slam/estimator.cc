@@ -29,6 +29,8 @@ std::unique_ptr<Estimator> FromJson(const std::string& name, double voxel_size_m
 
 bool IsExternalEstimator(const std::string& name) { return name.rfind(kExternalEstimatorPrefix, 0) == 0; }
 
+bool IsBuiltInEstimator(const std::string& name) { return name == "odometry" || name == "thesis" || name == "core"; }
+
 std::unique_ptr<Estimator> MakeEstimator(const std::string& name, double voxel_size_m,
                                          const nlohmann::json& overrides, double reply_timeout_s) {
   if (!overrides.is_object()) throw std::invalid_argument("estimator parameters must be a JSON object");

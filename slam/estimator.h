@@ -101,6 +101,8 @@ std::unique_ptr<Estimator> MakeOdometryEstimator(double voxel_size_m);
 // An external estimator's name: this prefix, then the command that runs it.
 inline constexpr char kExternalEstimatorPrefix[] = "exec:";
 bool IsExternalEstimator(const std::string& name);
+// "odometry", "thesis" or "core": the estimators built into the bench.
+bool IsBuiltInEstimator(const std::string& name);
 
 // How long the bench waits for an external estimator's answer to one line
 // before it stops the program: generous, because a prototype in an

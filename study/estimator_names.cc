@@ -7,11 +7,6 @@
 #include "slam/estimator.h"
 
 namespace wb {
-namespace {
-
-bool IsBuiltIn(const std::string& name) { return name == "odometry" || name == "thesis" || name == "core"; }
-
-}  // namespace
 
 std::vector<std::string> ParseEstimatorList(const std::string& text) {
   std::vector<std::string> names;
@@ -19,7 +14,7 @@ std::vector<std::string> ParseEstimatorList(const std::string& text) {
   while (true) {
     const size_t comma = text.find(',', start);
     const std::string piece = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    const bool continues_command = !names.empty() && IsExternalEstimator(names.back()) && !IsBuiltIn(piece) &&
+    const bool continues_command = !names.empty() && IsExternalEstimator(names.back()) && !IsBuiltInEstimator(piece) &&
                                    !IsExternalEstimator(piece);
     if (continues_command) {
       names.back() += "," + piece;

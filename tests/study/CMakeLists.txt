@@ -4,6 +4,7 @@ wb_add_test_program(study_tests
     calibration_study_test.cc
     dataset_cache_test.cc
     dataset_key_test.cc
+    estimator_names_test.cc
     decoded_recordings_test.cc
     place_calibration_test.cc
     ranking_test.cc

@@ -1,9 +1,21 @@
 # One test program per module; each test registered with ctest by name.
+# LONG is a gtest filter of the tests that simulate several minutes of driving:
+# their label is "unit_long", which `-L unit` selects and `-LE long` leaves out
+# (gtest_discover_tests cannot give a test two labels). The ASan preset leaves
+# them out: it runs the shorter tests of the same code, within the CI budget of
+# docs/reliability.md.
 function(wb_add_test_program name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "LONG" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+  if(ARG_LONG)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${ARG_LONG}"
+                         PROPERTIES LABELS unit)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${ARG_LONG}"
+                         PROPERTIES LABELS unit_long)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+  endif()
 endfunction()
 
 add_subdirectory(common)

@@ -2,7 +2,8 @@ wb_add_test_program(replay_tests
   SOURCES ../common/broken_rule.cc decoded_recording_test.cc metrics_options_test.cc metrics_test.cc replay_options_test.cc
           replay_run_test.cc run_outputs_test.cc
           run_result_test.cc run_scoring_test.cc sensor_front_end_test.cc trajectory_score_test.cc
-  LIBS wb_replay wb_simulator)
+  LIBS wb_replay wb_simulator
+  LONG "Replay.ListsEveryAcceptedLoopClosureWithItsErrorAgainstTheTruth")
 
 # Independent check of replay/metrics: write_metrics_fixture writes two TUM
 # files and the C++ metrics of them; metrics_crosscheck.py recomputes every

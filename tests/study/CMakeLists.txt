@@ -17,4 +17,5 @@ wb_add_test_program(study_tests
     study_plan_test.cc
     study_record_test.cc
     study_shard_test.cc
-  LIBS wb_study)
+  LIBS wb_study
+  LONG "PlaceCalibration.OnBareFloor*:PlaceCalibration.BesideABoxEdge*")

@@ -23,15 +23,14 @@
 //                    the file, each keeping its stamp, so the whiskers' stamps go backwards once
 //   wrong-type       the whiskers topic carries std_msgs/msg/String (one per WhiskerArray stamp)
 
-import { McapIndexedReader, McapWriter } from "@mcap/core";
+import { McapWriter } from "@mcap/core";
 import { parse } from "@foxglove/rosmsg";
 import { MessageReader, MessageWriter } from "@foxglove/rosmsg2-serialization";
 import { closeSync, openSync, renameSync, rmSync, writeSync } from "node:fs";
-import { open } from "node:fs/promises";
 import { resolve } from "node:path";
 import { parseArgs } from "node:util";
 import * as zstd from "@foxglove/wasm-zstd";
-import lz4 from "@foxglove/wasm-lz4";
+import { openIndexedMcap } from "./indexed_mcap.mjs";
 
 const kUsage = `usage: node write_rm3_bag.mjs <dataset.mcap> <out.mcap> [options]
   --whiskers-topic T   WhiskerArray topic (default /whiskers; the RM3's Gazebo side uses /WhiskerStates)
@@ -272,33 +271,14 @@ const stampNs = (header) => BigInt(header.stamp.sec) * 1000000000n + BigInt(head
 // The 'wanted' topics (topic -> schema name), decoded: topic -> { schemaText, messages: [{ stamp, decoded }] },
 // messages in log-time order.
 async function readDataset(path, wanted) {
-  await Promise.all([zstd.isLoaded, lz4.isLoaded]);
-  let handle;
+  let file;
   try {
-    handle = await open(path, "r");
+    file = await openIndexedMcap(path);
   } catch (error) {
-    throw new InputError(`cannot open ${path}: ${error.message}`);
+    throw new InputError(`cannot read ${path} as an indexed MCAP file: ${error.message}`);
   }
+  const { reader } = file;
   try {
-    const readable = {
-      size: async () => BigInt((await handle.stat()).size),
-      read: async (offset, length) => {
-        const buffer = new Uint8Array(Number(length));
-        const { bytesRead } = await handle.read(buffer, 0, buffer.length, Number(offset));
-        if (bytesRead !== buffer.length) throw new InputError(`${path}: short read at ${offset}`);
-        return buffer;
-      },
-    };
-    const decompressHandlers = {
-      zstd: (buffer, size) => zstd.decompress(buffer, Number(size)),
-      lz4: (buffer, size) => lz4(buffer, Number(size)),
-    };
-    let reader;
-    try {
-      reader = await McapIndexedReader.Initialize({ readable, decompressHandlers });
-    } catch (error) {
-      throw new InputError(`${path} is not an indexed MCAP file: ${error.message}`);
-    }
     const topics = new Map();
     for (const channel of reader.channelsById.values()) {
       const schemaName = wanted[channel.topic];
@@ -327,7 +307,7 @@ async function readDataset(path, wanted) {
     }
     return topics;
   } finally {
-    await handle.close();
+    await file.close();
   }
 }
 
@@ -349,6 +329,7 @@ function applyHostile(kind, message, stamp, stormWindow) {
 
 // Writes the messages in 'records' order on 'channels' (each gets its channel id and message count).
 async function writeBag(fd, compression, channels, records) {
+  await zstd.isLoaded;
   let position = 0n;
   const writable = {
     write: async (buffer) => {

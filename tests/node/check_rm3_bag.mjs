@@ -173,7 +173,7 @@ async function main({ dataset, bag, topics, compression, hostile }) {
         `${topics.whiskers}: ${whiskers.messages.length} messages, /whiskers has ${sourceWhiskers.length}`);
   check(isDeepStrictEqual(whiskers.messages.map((m) => m.logTime), sourceStamps),
         `${topics.whiskers}: log times are not the /whiskers stamps`);
-  const middle = sourceStamps[Math.floor(sourceStamps.length / 2)];
+  const middle = sourceStamps[Math.floor((sourceStamps.length - 1) / 2)];
   const inStorm = (stamp) => stamp >= middle - 1000000000n && stamp < middle + 1000000000n;
   const report = {};
   if (wrongType) {

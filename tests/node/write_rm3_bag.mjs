@@ -9,9 +9,10 @@
 // e.g.   node write_rm3_bag.mjs circle_3loop_seed1.mcap rm3.mcap --whiskers-topic /WhiskerStates
 // Prints one JSON line (counts per topic, first/last stamp, representation, hostile kind). Exit 2 on
 // bad arguments, 1 on an unusable input; writes <out>.partial and renames it, so no half file remains.
+// Same input and options, same bytes. check_rm3_bag.mjs verifies a bag against its dataset.
 //
 // Hostile variants (--hostile KIND), for the replay's error handling; fixed choices, so that tests can
-// name what they expect:
+// name what they expect ("the middle WhiskerArray": index (n - 1) / 2 rounded down, of n):
 //   error-storm      has_error = true on rows 0..4 (40 of the 64 whiskers: five multiplexers that stop
 //                    answering) in every WhiskerArray stamped in [mid - 1 s, mid + 1 s), mid = the stamp
 //                    of the middle WhiskerArray; x, y, z unchanged
@@ -19,8 +20,8 @@
 //                    a different one per row) absent from every WhiskerArray: 56 entries, num_mux 8,
 //                    num_sensors 8
 //   seven-rows       row 7 dropped: num_mux 7, 56 entries (rows 0..6)
-//   unsorted         the middle WhiskerArray (index (n - 1) / 2, rounded down) and the next swapped in
-//                    the file, each keeping its stamp, so the whiskers' stamps go backwards once
+//   unsorted         the middle WhiskerArray and the next one swapped in the file, each keeping its
+//                    stamp, so the whiskers' stamps go backwards once
 //   wrong-type       the whiskers topic carries std_msgs/msg/String (one per WhiskerArray stamp)
 
 import { McapWriter } from "@mcap/core";
@@ -398,7 +399,7 @@ async function main(options) {
   }
   const channel = Object.fromEntries(channels.map((c) => [c.key, c]));
 
-  const middle = whiskers[Math.floor(whiskers.length / 2)].stamp;
+  const middle = whiskers[Math.floor((whiskers.length - 1) / 2)].stamp;
   const stormWindow = { from: middle - kStormHalfWidthNs, to: middle + kStormHalfWidthNs };
   const records = [];  // { stamp, rank, channel, message }
   const add = (target, stamp, message) =>

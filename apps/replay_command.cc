@@ -22,8 +22,37 @@ struct ReplayArgs {
   bool no_fault_detection = false;
   std::string output_dir;
   ReplayOptions options;
+  bool rm3_bag = false;
+  Rm3BagReplayOptions bag;
   bool quiet = false;
 };
+
+void PrintBagReport(const RunResult& run) {
+  const BagReplayReport& bag = *run.bag;
+  std::printf("bag          %lld WhiskerArrays on %s (%s), %lld outside the odometry, IMU or truth; %lld readings "
+              "absent or flagged has_error",
+              static_cast<long long>(bag.whisker_messages), bag.whiskers_topic.c_str(), bag.representation.c_str(),
+              static_cast<long long>(bag.scans_outside_coverage), static_cast<long long>(bag.unavailable_readings));
+  if (!bag.unzeroed_whiskers.empty()) {
+    std::printf("; left out, no reading to zero on:");
+    for (int w : bag.unzeroed_whiskers) std::printf(" %d", w);
+  }
+  std::printf("\n");
+  if (!run.scored) std::printf("scores       none: the bag has no ground truth (--topic-truth)\n");
+}
+
+void PrintScores(const RunResult& run) {
+  std::printf("%-6s %12s %12s %10s %14s %14s\n", "loop", "odom_rmse_m", "est_rmse_m", "diff_pct", "odom_central_m",
+              "est_central_m");
+  for (size_t k = 0; k < run.per_loop.size(); ++k) {
+    const ThesisErrors& o = run.per_loop[k].odometry.up_to_loop_end;
+    const ThesisErrors& e = run.per_loop[k].estimate.up_to_loop_end;
+    std::printf("%-6zu %12.3f %12.3f %10.1f %14.3f %14.3f\n", k + 1, o.rmse_m, e.rmse_m,
+                ImprovementOverOdometryPercent(o.rmse_m, e.rmse_m), o.centralized_rmse_m, e.centralized_rmse_m);
+  }
+  std::printf("tips         median %.2f mm, max %.2f mm from the true tips over %zu contacts\n",
+              run.tip_error.median_m * 1e3, run.tip_error.max_m * 1e3, run.tip_error.count);
+}
 
 void RunReplayCommand(ReplayArgs& args) {
   if (!args.estimator_parameters.empty()) {
@@ -38,22 +67,17 @@ void RunReplayCommand(ReplayArgs& args) {
   }
   args.options.detect_faults = !args.no_fault_detection;
   ProgressLine progress("replaying " + args.options.configuration);
-  const ReplayResult result = RunReplay(args.dataset, args.options, args.output_dir, [&](double fraction) {
+  const auto on_progress = [&](double fraction) {
     if (!args.quiet) progress.Update(fraction);
-  });
+  };
+  const ReplayResult result = args.rm3_bag
+                                  ? RunBagReplay(args.dataset, args.bag, args.options, args.output_dir, on_progress)
+                                  : RunReplay(args.dataset, args.options, args.output_dir, on_progress);
   if (!args.quiet) progress.Finish();
   std::printf("run          %s (configuration %s, estimator %s)\n", args.output_dir.c_str(),
               args.options.configuration.c_str(), args.options.estimator.c_str());
-  std::printf("%-6s %12s %12s %10s %14s %14s\n", "loop", "odom_rmse_m", "est_rmse_m", "diff_pct", "odom_central_m",
-              "est_central_m");
-  for (size_t k = 0; k < result.run.per_loop.size(); ++k) {
-    const ThesisErrors& o = result.run.per_loop[k].odometry.up_to_loop_end;
-    const ThesisErrors& e = result.run.per_loop[k].estimate.up_to_loop_end;
-    std::printf("%-6zu %12.3f %12.3f %10.1f %14.3f %14.3f\n", k + 1, o.rmse_m, e.rmse_m,
-                ImprovementOverOdometryPercent(o.rmse_m, e.rmse_m), o.centralized_rmse_m, e.centralized_rmse_m);
-  }
-  std::printf("tips         median %.2f mm, max %.2f mm from the true tips over %zu contacts\n",
-              result.run.tip_error.median_m * 1e3, result.run.tip_error.max_m * 1e3, result.run.tip_error.count);
+  if (result.run.bag) PrintBagReport(result.run);
+  if (result.run.scored) PrintScores(result.run);
   std::printf("map          %zu points in map.pcd\n", result.run.map_points);
   struct rusage usage;
   ::getrusage(RUSAGE_SELF, &usage);
@@ -73,6 +97,44 @@ void RunReplayCommand(ReplayArgs& args) {
     }
     std::printf("%s\n", declared ? "" : " none");
   }
+}
+
+// A robot's bag instead of a dataset (docs/dataset.md, "Replaying a real-robot bag").
+void AddBagOptions(CLI::App* cmd, ReplayArgs* args) {
+  const std::string group = "RM3 bag (any of these replays the file as a robot's bag)";
+  const auto bag_option = [cmd, args, &group](const std::string& name, std::string* value, const std::string& what) {
+    cmd->add_option_function<std::string>(
+           name,
+           [args, value](const std::string& v) {
+             *value = v;
+             args->rm3_bag = true;
+           },
+           what)
+        ->group(group);
+  };
+  cmd->add_flag("--rm3-bag", args->rm3_bag,
+                "Replay the file as an RM3 bag: robominer_msgs/msg/WhiskerArray, nav_msgs/msg/Odometry and "
+                "sensor_msgs/msg/Imu, no whiskerbench metadata")
+      ->group(group);
+  bag_option("--topic-whiskers", &args->bag.topics.whiskers,
+             "WhiskerArray topic (default /whiskers; the RM3 Gazebo model's is /WhiskerStates)");
+  bag_option("--topic-odometry", &args->bag.topics.odometry, "Odometry topic (default /odom)");
+  bag_option("--topic-imu", &args->bag.topics.imu, "Imu topic (default /imu)");
+  bag_option("--topic-truth", &args->bag.topics.truth,
+             "Ground truth: a geometry_msgs/msg/PoseStamped (an ArUco tracker) or nav_msgs/msg/Odometry topic; "
+             "default none, and then the run is not scored");
+  bag_option("--units-from", &args->bag.units_from,
+             "A whiskerbench dataset recorded with the bag's robot, whose whisker units and calibration to use "
+             "(default: the nominal RM3's)");
+  cmd->add_option_function<std::vector<double>>(
+         "--loop-ends",
+         [args](const std::vector<double>& ends) {
+           args->bag.loop_ends_s = ends;
+           args->rm3_bag = true;
+         },
+         "Stamps in the bag's clock where the loops end, increasing, e.g. 74.5,147.0; default: the whole run")
+      ->delimiter(',')
+      ->group(group);
 }
 
 }  // namespace
@@ -117,6 +179,7 @@ void AddReplayCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--no-fault-detection", args->no_fault_detection,
                 "Use every reading, even from units the health monitor would exclude");
+  AddBagOptions(cmd, args.get());
   cmd->add_flag("-q,--quiet", args->quiet, "No progress output");
   cmd->callback([args] { RunReplayCommand(*args); });
 }

@@ -17,6 +17,7 @@ add_library(wb_io
   mcap_reader.cc
   mcap_writer.cc
   pcd.cc
+  rm3_bag.cc
   rm3_whiskers.cc
   ros_messages.cc
   trajectory.cc

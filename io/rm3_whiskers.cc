@@ -42,6 +42,24 @@ std::array<float, 3> Rm3WhiskerValues(const std::array<int16_t, 3>& reading_lsb,
           static_cast<float>(sign * z * kRm3MilliTeslaPerLsb)};
 }
 
+std::array<int16_t, 3> Rm3ReadingFromValues(const std::array<float, 3>& values, Rm3Representation representation) {
+  constexpr double kRadPerDeg = M_PI / 180.0;
+  std::array<double, 3> field_mT{values[0], values[1], values[2]};
+  if (representation == Rm3Representation::kSpherical) {
+    const double azimuth_rad = values[0] * kRadPerDeg, elevation_rad = values[1] * kRadPerDeg;
+    const double magnitude_mT = values[2];
+    field_mT = {magnitude_mT * std::cos(elevation_rad) * std::cos(azimuth_rad),
+                magnitude_mT * std::cos(elevation_rad) * std::sin(azimuth_rad),
+                magnitude_mT * std::sin(elevation_rad)};
+  }
+  std::array<int16_t, 3> reading_lsb{};
+  for (size_t a = 0; a < 3; ++a) {
+    const double lsb = std::clamp(std::round(field_mT[a] / kRm3MilliTeslaPerLsb), -32768.0, 32767.0);
+    reading_lsb[a] = static_cast<int16_t>(lsb);
+  }
+  return reading_lsb;
+}
+
 Rm3WhiskerArrayBuilder::Rm3WhiskerArrayBuilder(Rm3Representation representation)
     : representation_(representation) {}
 

@@ -43,6 +43,12 @@ bool Rm3WhiskersRateIsValid(double sensor_rate_hz, std::string* why);
 //   Cartesian: the field components [mT], all three negated when z < 0.
 std::array<float, 3> Rm3WhiskerValues(const std::array<int16_t, 3>& reading_lsb, Rm3Representation representation);
 
+// The raw reading (LSB, rounded, within int16) that the driver's x, y, z stand for: the inverse of
+// Rm3WhiskerValues. Exact for Spherical up to float32 rounding (well under half an LSB). Cartesian
+// values are taken as they are: the driver's negation of a field with z < 0 cannot be undone,
+// and the bench's units keep z > 0 over their deflection range (docs/dataset.md).
+std::array<int16_t, 3> Rm3ReadingFromValues(const std::array<float, 3>& values, Rm3Representation representation);
+
 // Builds one WhiskerArray per driver cycle and keeps the driver's per-sensor error state.
 class Rm3WhiskerArrayBuilder {
  public:

@@ -8,6 +8,7 @@ add_library(wb_replay
   metrics_options.cc
   replay_options.cc
   replay_run.cc
+  rm3_bag_source.cc
   run_outputs.cc
   run_result.cc
   run_scoring.cc

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "common/file_util.h"
@@ -9,6 +10,7 @@
 #include "replay/dataset_parameters.h"
 #include "replay/decoded_recording.h"
 #include "replay/frame_poses.h"
+#include "replay/frame_source.h"
 #include "replay/run_outputs.h"
 #include "replay/run_scoring.h"
 #include "replay/sensor_front_end.h"
@@ -49,12 +51,11 @@ void ReviseWithOptimisedTrajectory(const Estimator& estimator, FrameSpool& frame
   frames = std::move(optimised);
 }
 
-// What the run was: the dataset, the configuration, the estimator, the options.
-void DescribeRun(const std::string& dataset_path, const std::string& dataset_sha256, const DatasetHeader& header,
-                 const ReplayOptions& options, const WhiskerMask& mask, const Estimator& estimator, RunResult& run) {
+// What the run was: the data, the configuration, the estimator, the options.
+void DescribeRun(const FrameSource& source, const ReplayOptions& options, const WhiskerMask& mask,
+                 const Estimator& estimator, RunResult& run) {
   run.whiskerbench_version = WHISKERBENCH_VERSION;
-  run.dataset = {dataset_path,  dataset_sha256, header.seed,          header.track,
-                 header.loops, header.library, header.sensor_rate_hz};
+  run.dataset = source.Provenance();
   run.configuration = options.configuration;
   run.enabled_whiskers = static_cast<int>(mask.count());
   run.estimator = estimator.name();
@@ -62,41 +63,51 @@ void DescribeRun(const std::string& dataset_path, const std::string& dataset_sha
   run.estimator_overrides = options.estimator_parameters;
   run.build_id = ProgramBuildId();
   run.parameters = {options.map_voxel_size_m, options.zeroing_frames, options.inverse.contact_threshold_sigmas};
+  source.Describe(&run);
 }
 
-// Where a replay's frames come from: a recording through the sensor front
-// end, or a recording decoded once for a study (decoded_recording.h).
-class FrameSource {
+// A whiskerbench dataset's provenance, from its file and header.
+DatasetProvenance ProvenanceOf(const std::string& path, const std::string& sha256, const DatasetHeader& header) {
+  return {path, sha256, header.seed, header.track, header.loops, header.library, header.sensor_rate_hz};
+}
+
+// What a dataset's sources share: the header's mounts and rate, the loops of its track.
+class DatasetSource : public FrameSource {
  public:
-  // Gets the ground-truth pose and the estimator's input of each frame in order.
-  using Visitor = std::function<void(const Eigen::Isometry3d& T_world_robot, const EstimatorFrame& input)>;
-  virtual ~FrameSource() = default;
-  virtual const std::string& dataset_path() const = 0;
-  virtual const std::string& dataset_sha256() const = 0;
+  const std::array<WhiskerMount, kNumWhiskers>& mounts() const override { return header().mounts; }
+  double frame_rate_hz() const override { return header().sensor_rate_hz; }
+  double duration_s() const override { return track().duration_s(); }
+  std::vector<double> LoopEnds(double last_stamp_s) const override { return wb::LoopEnds(track(), last_stamp_s); }
+
+ protected:
   virtual const DatasetHeader& header() const = 0;
-  // Returns the number of recorded frames.
-  virtual uint64_t ForEachFrame(const Visitor& visit) = 0;
-  // After ForEachFrame:
-  virtual const RecordSpool<double>& tip_errors_m() const = 0;
-  virtual SensorFaultReport FaultReport() const = 0;
+
+ private:
+  const Track& track() const {
+    if (!track_) track_ = MakeTrack(TrackOptionsOfDataset(header()));
+    return *track_;
+  }
+  mutable std::optional<Track> track_;
 };
 
-class RecordingSource : public FrameSource {
+class RecordingSource : public DatasetSource {
  public:
   RecordingSource(const std::string& path, const WhiskerMask& mask, const ReplayOptions& options)
       : path_(path), reader_(path), front_end_(reader_.header(), mask, options) {}
   const std::string& dataset_path() const override { return path_; }
-  const std::string& dataset_sha256() const override {
+  DatasetProvenance Provenance() const override {
     if (sha256_.empty()) sha256_ = Sha256OfFile(path_);
-    return sha256_;
+    return ProvenanceOf(path_, sha256_, header());
   }
-  const DatasetHeader& header() const override { return reader_.header(); }
   uint64_t ForEachFrame(const Visitor& visit) override {
     const auto pass_on = [&](const SimFrame& frame, const EstimatorFrame& input) { visit(frame.T_world_robot, input); };
     return reader_.ForEachFrame([&](const SimFrame& recorded) { front_end_.Add(recorded, pass_on); });
   }
   const RecordSpool<double>& tip_errors_m() const override { return front_end_.tip_errors_m(); }
   SensorFaultReport FaultReport() const override { return front_end_.FaultReport(); }
+
+ protected:
+  const DatasetHeader& header() const override { return reader_.header(); }
 
  private:
   std::string path_;
@@ -105,18 +116,22 @@ class RecordingSource : public FrameSource {
   SensorFrontEnd front_end_;
 };
 
-class DecodedSource : public FrameSource {
+class DecodedSource : public DatasetSource {
  public:
   DecodedSource(const DecodedRecording& decoded, const WhiskerMask& mask) : decoded_(decoded), mask_(mask) {}
   const std::string& dataset_path() const override { return decoded_.dataset_path; }
-  const std::string& dataset_sha256() const override { return decoded_.dataset_sha256; }
-  const DatasetHeader& header() const override { return decoded_.header; }
+  DatasetProvenance Provenance() const override {
+    return ProvenanceOf(decoded_.dataset_path, decoded_.dataset_sha256, decoded_.header);
+  }
   uint64_t ForEachFrame(const Visitor& visit) override {
     for (const DecodedFrame& frame : decoded_.frames) visit(frame.T_world_robot, MaskedInput(frame, mask_, &tip_errors_m_));
     return decoded_.frames.size();
   }
   const RecordSpool<double>& tip_errors_m() const override { return tip_errors_m_; }
   SensorFaultReport FaultReport() const override { return MaskedFaultReport(decoded_.fault_report, mask_); }
+
+ protected:
+  const DatasetHeader& header() const override { return decoded_.header; }
 
  private:
   const DecodedRecording& decoded_;
@@ -125,23 +140,32 @@ class DecodedSource : public FrameSource {
 };
 
 // What the estimator is told before the first frame.
-EstimatorSession SessionOf(const DatasetHeader& header, const ReplayOptions& options, const WhiskerMask& mask) {
+EstimatorSession SessionOf(const FrameSource& source, const ReplayOptions& options, const WhiskerMask& mask) {
   EstimatorSession session;
   session.configuration = options.configuration;
-  session.frame_rate_hz = header.sensor_rate_hz;
+  session.frame_rate_hz = source.frame_rate_hz();
   for (int w : EnabledWhiskers(mask)) {
-    const WhiskerMount& mount = header.mounts[static_cast<size_t>(w)];
+    const WhiskerMount& mount = source.mounts()[static_cast<size_t>(w)];
     session.whiskers.push_back({w, mount.T_robot_whisker, mount.mast_length_m});
   }
   return session;
 }
 
+// The metrics of the run against the ground truth in `frame_poses`.
+void ScoreRun(const FrameSource& source, const Estimator& estimator, const FrameSpool& frame_poses,
+              int64_t last_stamp_ns, RunResult& run) {
+  run.loop_closures = ScoreLoopClosures(estimator.AcceptedLoopClosures(), estimator.RejectedLoopClosures(), frame_poses);
+  run.per_loop = ScoreLoops(frame_poses, source.LoopEnds(StampSeconds(last_stamp_ns)));
+  run.tip_error = TipErrorStatistics(source.tip_errors_m());
+  run.ape = ScoreApe(frame_poses);
+  run.rpe = ScoreRpe(frame_poses);
+}
+
 // The estimator over every frame of `source`, scored and written to output_dir.
 ReplayResult Replay(FrameSource& source, const ReplayOptions& options, const WhiskerMask& mask, Estimator& estimator,
                     const std::string& output_dir, const std::function<void(double)>& on_progress) {
-  const Track track = MakeTrack(TrackOptionsOfDataset(source.header()));
   FrameSpool frame_poses("frame poses");
-  int64_t last_stamp_ns = 0;
+  int64_t first_stamp_ns = 0, last_stamp_ns = 0, next_progress_ns = 0;
   ReplayResult result;
   const auto process = [&](const Eigen::Isometry3d& T_world_robot_true, const EstimatorFrame& input) {
     const auto process_start = std::chrono::steady_clock::now();
@@ -149,10 +173,14 @@ ReplayResult Replay(FrameSource& source, const ReplayOptions& options, const Whi
     result.estimator_seconds += SecondsSince(process_start);
     frame_poses.Append({input.stamp_ns, ToPoseRecord(T_world_robot_true), ToPoseRecord(input.T_odom_robot),
                         ToPoseRecord(T_world_robot)});
+    if (frame_poses.size() == 1) first_stamp_ns = next_progress_ns = input.stamp_ns;
     last_stamp_ns = input.stamp_ns;
-    if (on_progress && input.stamp_ns % 1000000000 == 0) on_progress(input.stamp_ns * 1e-9 / track.duration_s());
+    if (on_progress && input.stamp_ns >= next_progress_ns) {
+      on_progress((input.stamp_ns - first_stamp_ns) * 1e-9 / source.duration_s());
+      next_progress_ns += 1'000'000'000;
+    }
   };
-  estimator.Begin(SessionOf(source.header(), options, mask));
+  estimator.Begin(SessionOf(source, options, mask));
   const uint64_t frames = source.ForEachFrame(process);
   estimator.Finish();
   if (frames < static_cast<uint64_t>(options.zeroing_frames)) {
@@ -163,15 +191,17 @@ ReplayResult Replay(FrameSource& source, const ReplayOptions& options, const Whi
   if (result.estimator_seconds > 0) result.estimator_frames_per_s = static_cast<double>(frames) / result.estimator_seconds;
 
   RunResult& run = result.run;
-  run.loop_closures = ScoreLoopClosures(estimator.AcceptedLoopClosures(), estimator.RejectedLoopClosures(), frame_poses);
-  run.per_loop = ScoreLoops(frame_poses, LoopEnds(track, StampSeconds(last_stamp_ns)));
-  run.tip_error = TipErrorStatistics(source.tip_errors_m());
+  run.scored = source.has_ground_truth();
+  if (run.scored) {
+    ScoreRun(source, estimator, frame_poses, last_stamp_ns, run);
+  } else {
+    run.loop_closures.accepted = static_cast<int>(estimator.AcceptedLoopClosures().size());
+    run.loop_closures.rejected = estimator.RejectedLoopClosures();
+  }
   const std::vector<Eigen::Vector3d> map = estimator.Map();
   run.map_points = map.size();
-  DescribeRun(source.dataset_path(), source.dataset_sha256(), source.header(), options, mask, estimator, run);
+  DescribeRun(source, options, mask, estimator, run);
   run.frames = static_cast<int64_t>(frames);
-  run.ape = ScoreApe(frame_poses);
-  run.rpe = ScoreRpe(frame_poses);
   run.estimator_statistics = estimator.Statistics();
   run.sensor_faults = source.FaultReport();
 
@@ -204,6 +234,18 @@ ReplayResult RunReplay(const DecodedRecording& decoded, const ReplayOptions& opt
   std::unique_ptr<Estimator> estimator = MakeEstimator(options.estimator, options.map_voxel_size_m, options.estimator_parameters,
                                                           options.exec_reply_timeout_s);
   DecodedSource source(decoded, mask);
+  MakeDirectories(output_dir);
+  return Replay(source, options, mask, *estimator, output_dir, on_progress);
+}
+
+ReplayResult RunBagReplay(const std::string& bag_path, const Rm3BagReplayOptions& bag, const ReplayOptions& options,
+                          const std::string& output_dir, const std::function<void(double)>& on_progress) {
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("replay: " + why);
+  const WhiskerMask mask = ParseWhiskerConfiguration(options.configuration);
+  std::unique_ptr<Estimator> estimator = MakeEstimator(options.estimator, options.map_voxel_size_m, options.estimator_parameters,
+                                                          options.exec_reply_timeout_s);
+  Rm3BagSource source(bag_path, bag, mask, options);
   MakeDirectories(output_dir);
   return Replay(source, options, mask, *estimator, output_dir, on_progress);
 }

@@ -13,6 +13,7 @@
 #include "replay/dataset_parameters.h"
 #include "replay/decoded_recording.h"
 #include "replay/replay_options.h"
+#include "replay/rm3_bag_source.h"
 #include "replay/run_result.h"
 #include "replay/sensor_front_end.h"
 
@@ -40,5 +41,11 @@ ReplayResult RunReplay(const std::string& dataset_path, const ReplayOptions& opt
 // with other front-end options.
 ReplayResult RunReplay(const DecodedRecording& decoded, const ReplayOptions& options, const std::string& output_dir,
                        const std::function<void(double)>& on_progress = {});
+
+// A replay of a robot's bag instead of a dataset (rm3_bag_source.h): scored
+// against the bag's ground truth if it has one, else only the estimate and
+// the map are written. Throws as RunReplay, and for a bad bag.
+ReplayResult RunBagReplay(const std::string& bag_path, const Rm3BagReplayOptions& bag, const ReplayOptions& options,
+                          const std::string& output_dir, const std::function<void(double)>& on_progress = {});
 
 }  // namespace wb

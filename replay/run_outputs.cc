@@ -17,6 +17,10 @@ std::string SummaryMarkdown(const RunResult& r) {
   md << "Dataset `" << r.dataset.path << "` (seed " << r.dataset.seed << ", sha256 `"
      << r.dataset.sha256.substr(0, 16) << "...`), " << r.frames << " frames, " << r.enabled_whiskers
      << " whiskers enabled.\n\n";
+  if (!r.scored) {
+    md << "The bag has no ground truth, so the run is not scored. Map: " << r.map_points << " points (`map.pcd`).\n";
+    return md.str();
+  }
   md << "| loop | odometry RMSE [m] | estimate RMSE [m] | difference [%] | odometry centralized [m] | estimate "
         "centralized [m] |\n|---|---|---|---|---|---|\n";
   for (size_t k = 0; k < r.per_loop.size(); ++k) {
@@ -38,8 +42,10 @@ std::string SummaryMarkdown(const RunResult& r) {
 
 void WriteRunOutputs(const std::string& output_dir, const FrameSpool& frames,
                      const std::vector<Eigen::Vector3d>& map, const RunResult& result) {
-  WriteTum(output_dir + "/groundtruth.tum", SpooledPath(frames, PoseSource::kGroundTruth),
-           "ground truth, world frame");
+  if (result.scored) {
+    WriteTum(output_dir + "/groundtruth.tum", SpooledPath(frames, PoseSource::kGroundTruth),
+             "ground truth, world frame");
+  }
   WriteTum(output_dir + "/odom.tum", SpooledPath(frames, PoseSource::kOdometry),
            "odometry, odom frame (= world at the start)");
   WriteTum(output_dir + "/estimate.tum", SpooledPath(frames, PoseSource::kEstimate),

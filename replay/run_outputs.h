@@ -1,6 +1,6 @@
 #pragma once
 
-// The run folder of one replay: groundtruth.tum, odom.tum, estimate.tum (TUM,
+// The run folder of one replay: groundtruth.tum (scored runs only), odom.tum, estimate.tum (TUM,
 // evo-readable), map.pcd (binary PCD, x y z float32), summary.md and
 // result.json (every metric, provenance). Each is written to a temporary
 // name and renamed when complete.

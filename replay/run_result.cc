@@ -74,6 +74,20 @@ nlohmann::json SensorFaultsJson(const SensorFaultReport& r) {
           {"excluded_readings", r.excluded_readings}};
 }
 
+nlohmann::json BagJson(const BagReplayReport& b) {
+  return {{"topics",
+           {{"whiskers", b.whiskers_topic},
+            {"odometry", b.odometry_topic},
+            {"imu", b.imu_topic},
+            {"truth", b.truth_topic.empty() ? nlohmann::json(nullptr) : nlohmann::json(b.truth_topic)}}},
+          {"units", b.units},
+          {"representation", b.representation},
+          {"whisker_messages", b.whisker_messages},
+          {"scans_outside_coverage", b.scans_outside_coverage},
+          {"unavailable_readings", b.unavailable_readings},
+          {"unzeroed_whiskers", b.unzeroed_whiskers}};
+}
+
 }  // namespace
 
 nlohmann::json ToJson(const ThesisErrors& e) {
@@ -99,6 +113,14 @@ nlohmann::json ToJson(const RunResult& result) {
                      {"zeroing_frames", result.parameters.zeroing_frames},
                      {"contact_threshold_sigmas", result.parameters.contact_threshold_sigmas}};
   j["frames"] = result.frames;
+  if (result.bag) j["rm3_bag"] = BagJson(*result.bag);
+  if (!result.scored) {
+    j["loop_closures"] = {{"accepted", result.loop_closures.accepted}, {"rejected", result.loop_closures.rejected}};
+    j["estimator_statistics"] = result.estimator_statistics;
+    j["sensor_faults"] = SensorFaultsJson(result.sensor_faults);
+    j["map_points"] = result.map_points;
+    return j;
+  }
   j["per_loop"] = PerLoopJson(result.per_loop);
   j["odom_rmse_m"] = result.per_loop.back().odometry.up_to_loop_end.rmse_m;
   j["est_rmse_m"] = result.per_loop.back().estimate.up_to_loop_end.rmse_m;

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -97,6 +98,22 @@ struct SensorFaultReport {
   int64_t excluded_readings = 0;           // over every whisker
 };
 
+// A replay of a robot's bag (io/rm3_bag.h) instead of a dataset: what it was
+// read with and what it lacked.
+struct BagReplayReport {
+  std::string whiskers_topic, odometry_topic, imu_topic;
+  std::string truth_topic;  // "" without ground truth: the run is not scored
+  std::string units;        // "nominal" or the dataset whose units the bag was recorded with
+  std::string representation;  // of the first WhiskerArray
+  int64_t whisker_messages = 0;
+  // WhiskerArrays before the first or after the last odometry, IMU or truth message.
+  int64_t scans_outside_coverage = 0;
+  // Readings of enabled whiskers that the array left out or flagged has_error.
+  int64_t unavailable_readings = 0;
+  // Enabled whiskers with no reading to zero on, left out of the run.
+  std::vector<int> unzeroed_whiskers;
+};
+
 struct RunResult {
   std::string whiskerbench_version;
   DatasetProvenance dataset;
@@ -116,6 +133,10 @@ struct RunResult {
   SensorFaultReport sensor_faults;
   ErrorStatistics tip_error;  // inverse-model tips against the true tips, enabled whiskers in contact
   size_t map_points = 0;
+  // False for a bag without ground truth: then no metric above is filled in,
+  // and result.json leaves them out.
+  bool scored = true;
+  std::optional<BagReplayReport> bag;  // a bag's replay only
 };
 
 // The content of result.json.

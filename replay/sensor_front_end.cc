@@ -22,13 +22,18 @@ SensorHealthOptions HealthOptionsFor(const HallSensorOptions& hall) {
 
 }  // namespace
 
+WhiskerUnits UnitsOf(const DatasetHeader& header) { return {header.seed, header.mounts, SensorModelOf(header)}; }
+
 SensorFrontEnd::SensorFrontEnd(const DatasetHeader& header, const WhiskerMask& mask,
                                const ReplayOptions& options)
-    : mounts_(header.mounts),
+    : SensorFrontEnd(UnitsOf(header), mask, options) {}
+
+SensorFrontEnd::SensorFrontEnd(const WhiskerUnits& units, const WhiskerMask& mask, const ReplayOptions& options)
+    : mounts_(units.mounts),
       zeroing_frames_(options.zeroing_frames),
       detect_faults_(options.detect_faults),
       faults_(options.faults),
-      model_(SensorModelOf(header)),
+      model_(units.model),
       health_(HealthOptionsFor(model_.hall)),
       inverse_(kNumWhiskers),
       monitors_(kNumWhiskers, SensorHealthMonitor(health_)),
@@ -37,46 +42,57 @@ SensorFrontEnd::SensorFrontEnd(const DatasetHeader& header, const WhiskerMask& m
   for (int w = 0; w < kNumWhiskers; ++w) {
     if (!mask.test(static_cast<size_t>(w))) continue;
     const WhiskerCalibration calibration =
-        FitWhiskerCalibration(SimulateCalibrationSweep(header.seed, w, model_.geometry, model_.hall, {}),
+        FitWhiskerCalibration(SimulateCalibrationSweep(units.seed, w, model_.geometry, model_.hall, {}),
                               model_.geometry, model_.hall);
     inverse_[static_cast<size_t>(w)] =
         std::make_unique<WhiskerInverse>(calibration, model_.geometry, model_.hall, options.inverse);
   }
 }
 
-void SensorFrontEnd::Add(const SimFrame& recorded, const FrameCallback& on_frame) {
+void SensorFrontEnd::Add(const SimFrame& recorded, const FrameCallback& on_frame, const UnitSet& unavailable) {
   SimFrame frame = recorded;
   const bool hall_dropped = !injector_.Apply(frame.stamp_ns, &frame.hall_lsb);
   dropped_frames_ += hall_dropped;
   if (rest_frames_.size() < static_cast<size_t>(zeroing_frames_)) {
     rest_frames_.push_back(frame);
     rest_frame_dropped_.push_back(hall_dropped);
+    rest_frame_unavailable_.push_back(unavailable);
     if (rest_frames_.size() < static_cast<size_t>(zeroing_frames_)) return;
     ZeroUnits();
     for (size_t i = 0; i < rest_frames_.size(); ++i) {
-      on_frame(rest_frames_[i], Input(rest_frames_[i], rest_frame_dropped_[i]));
+      on_frame(rest_frames_[i], Input(rest_frames_[i], rest_frame_dropped_[i], rest_frame_unavailable_[i]));
     }
     return;
   }
-  on_frame(frame, Input(frame, hall_dropped));
+  on_frame(frame, Input(frame, hall_dropped, unavailable));
 }
 
 void SensorFrontEnd::ZeroUnits() {
   for (int w = 0; w < kNumWhiskers; ++w) {
     if (inverse_[static_cast<size_t>(w)] == nullptr) continue;
     std::vector<std::array<int16_t, 3>> readings;
+    bool any_frame_kept = false;
     for (size_t i = 0; i < rest_frames_.size(); ++i) {
-      if (!rest_frame_dropped_[i]) readings.push_back(rest_frames_[i].hall_lsb[static_cast<size_t>(w)]);
+      if (rest_frame_dropped_[i]) continue;
+      any_frame_kept = true;
+      if (!rest_frame_unavailable_[i].test(static_cast<size_t>(w))) {
+        readings.push_back(rest_frames_[i].hall_lsb[static_cast<size_t>(w)]);
+      }
     }
-    if (readings.empty()) {
+    if (!any_frame_kept) {
       throw std::runtime_error("every one of the " + std::to_string(rest_frames_.size()) +
                                " zeroing frames was dropped; nothing to zero the whiskers on");
+    }
+    if (readings.empty()) {
+      inverse_[static_cast<size_t>(w)].reset();
+      unzeroed_whiskers_.push_back(w);
+      continue;
     }
     inverse_[static_cast<size_t>(w)]->ZeroAtRest(readings);
   }
 }
 
-EstimatorFrame SensorFrontEnd::Input(const SimFrame& frame, bool hall_dropped) {
+EstimatorFrame SensorFrontEnd::Input(const SimFrame& frame, bool hall_dropped, const UnitSet& unavailable) {
   EstimatorFrame input;
   input.stamp_ns = frame.stamp_ns;
   input.T_odom_robot = frame.T_odom_robot;
@@ -85,6 +101,10 @@ EstimatorFrame SensorFrontEnd::Input(const SimFrame& frame, bool hall_dropped) {
   for (int w = 0; w < kNumWhiskers && !hall_dropped; ++w) {
     const WhiskerInverse* unit = inverse_[static_cast<size_t>(w)].get();
     if (unit == nullptr) continue;
+    if (unavailable.test(static_cast<size_t>(w))) {
+      ++unavailable_readings_;
+      continue;
+    }
     SensorHealthMonitor& monitor = monitors_[static_cast<size_t>(w)];
     const std::array<int16_t, 3>& reading = frame.hall_lsb[static_cast<size_t>(w)];
     using Verdict = SensorHealthMonitor::Verdict;

@@ -8,6 +8,7 @@
 // implausible or the unit faulty.
 
 #include <array>
+#include <bitset>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -26,24 +27,44 @@
 
 namespace wb {
 
+// The robot's whisker units: where they sit, their sensor model, and the seed
+// their manufacturing spread (hall_sensor.h) and calibration rig sweep were drawn with.
+struct WhiskerUnits {
+  uint64_t seed = 0;
+  std::array<WhiskerMount, kNumWhiskers> mounts{};
+  SensorModel model;
+};
+// The units a dataset was recorded with (its header and "parameters" metadata).
+WhiskerUnits UnitsOf(const DatasetHeader& header);
+
 class SensorFrontEnd {
  public:
   // A frame as the front end passed it on (with its injected faults) and the
   // estimator's input made of it.
   using FrameCallback = std::function<void(const SimFrame& frame, const EstimatorFrame& input)>;
+  // Whiskers without a usable reading in a frame (a bag's absent or has_error entries).
+  using UnitSet = std::bitset<kNumWhiskers>;
 
   // Calibrates one inverse per whisker enabled in 'mask', with the sensor
   // model of the dataset's "parameters" metadata (dataset_parameters.h).
   SensorFrontEnd(const DatasetHeader& header, const WhiskerMask& mask, const ReplayOptions& options);
+  // The same for the given units.
+  SensorFrontEnd(const WhiskerUnits& units, const WhiskerMask& mask, const ReplayOptions& options);
 
   // Takes the next recorded frame. The first options.zeroing_frames frames
   // are held until the units are zeroed on them (dropped ones left out), then
-  // passed on in order; every later frame is passed on at once. Throws
+  // passed on in order; every later frame is passed on at once. The readings
+  // of `unavailable` units are not used; an enabled unit with no reading in
+  // any zeroing frame is left out of the run (unzeroed_whiskers). Throws
   // std::runtime_error when every zeroing frame was dropped.
-  void Add(const SimFrame& recorded, const FrameCallback& on_frame);
+  void Add(const SimFrame& recorded, const FrameCallback& on_frame, const UnitSet& unavailable = {});
 
   // Whole frames the injected faults dropped.
   int64_t dropped_frames() const { return dropped_frames_; }
+  // Readings of enabled units that Add was told were unavailable.
+  int64_t unavailable_readings() const { return unavailable_readings_; }
+  // Enabled units left out because no zeroing frame had a reading of theirs.
+  const std::vector<int>& unzeroed_whiskers() const { return unzeroed_whiskers_; }
   // Inverse-model tip against the true tip, per contact of an enabled whisker in contact.
   const RecordSpool<double>& tip_errors_m() const { return tip_errors_m_; }
   // The faults injected and what the health monitors made of them.
@@ -51,7 +72,7 @@ class SensorFrontEnd {
 
  private:
   void ZeroUnits();
-  EstimatorFrame Input(const SimFrame& frame, bool hall_dropped);
+  EstimatorFrame Input(const SimFrame& frame, bool hall_dropped, const UnitSet& unavailable);
 
   std::array<WhiskerMount, kNumWhiskers> mounts_;
   int zeroing_frames_;
@@ -65,7 +86,10 @@ class SensorFrontEnd {
 
   std::vector<SimFrame> rest_frames_;  // held for zeroing
   std::vector<bool> rest_frame_dropped_;
+  std::vector<UnitSet> rest_frame_unavailable_;
   int64_t dropped_frames_ = 0;
+  int64_t unavailable_readings_ = 0;
+  std::vector<int> unzeroed_whiskers_;
   RecordSpool<double> tip_errors_m_{"tip errors"};
 };
 

@@ -3,7 +3,8 @@
 # their label is "unit_long", which `-L unit` selects and `-LE long` leaves out
 # (gtest_discover_tests cannot give a test two labels). The ASan preset leaves
 # them out: it runs the shorter tests of the same code, within the CI budget of
-# docs/reliability.md.
+# docs/reliability.md. Their COST starts them first, so that no long test is
+# left running alone at the end of a parallel ctest.
 function(wb_add_test_program name)
   cmake_parse_arguments(ARG "" "LONG" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -12,7 +13,7 @@ function(wb_add_test_program name)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${ARG_LONG}"
                          PROPERTIES LABELS unit)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${ARG_LONG}"
-                         PROPERTIES LABELS unit_long)
+                         PROPERTIES LABELS unit_long COST 1000)
   else()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
   endif()

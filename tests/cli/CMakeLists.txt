@@ -188,3 +188,16 @@ add_test(NAME cli.replay_with_a_broken_external_estimator_fails_naming_the_frame
                  ${CMAKE_CURRENT_BINARY_DIR}/broken_external)
 set_tests_properties(cli.replay_with_a_broken_external_estimator_fails_naming_the_frame_and_keeps_no_result
                      PROPERTIES FIXTURES_REQUIRED simulated_dataset LABELS integration)
+
+# A real-robot bag written by the independent node writer replays like its recording; the hostile
+# ones are replayed with what is missing said, or refused (issue 22; docs/dataset.md).
+if(NODE_EXECUTABLE AND EXISTS ${WB_NODE_TESTS_DIR}/node_modules AND WB_PYTHON3)
+  add_test(NAME cli.rm3_bag_from_an_independent_writer_replays_like_its_recording
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rm3_bag_replays_like_its_dataset.sh $<TARGET_FILE:whiskerbench>
+                   ${NODE_EXECUTABLE} ${WB_NODE_TESTS_DIR} ${WB_PYTHON3} ${CMAKE_CURRENT_BINARY_DIR}/rm3_bag)
+  set_tests_properties(cli.rm3_bag_from_an_independent_writer_replays_like_its_recording PROPERTIES
+                       LABELS integration)
+else()
+  message(STATUS "cli.rm3_bag_from_an_independent_writer_replays_like_its_recording skipped: node, "
+                 "tests/node/node_modules or python3 missing")
+endif()

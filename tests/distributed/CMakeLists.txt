@@ -9,7 +9,7 @@ add_test(NAME distributed.shards_run_as_a_slurm_job_array_merge_into_the_unshard
                  ${CMAKE_CURRENT_BINARY_DIR}/slurm)
 set_tests_properties(distributed.shards_run_by_gnu_parallel_merge_into_the_unsharded_study
                      distributed.shards_run_as_a_slurm_job_array_merge_into_the_unsharded_study
-                     PROPERTIES LABELS distributed SKIP_RETURN_CODE 77)
+                     PROPERTIES LABELS distributed SKIP_RETURN_CODE 77 COST 500)
 # Both start slurmctld/slurmd or many processes: one at a time.
 set_tests_properties(distributed.shards_run_as_a_slurm_job_array_merge_into_the_unsharded_study
                      PROPERTIES RUN_SERIAL TRUE)

@@ -22,6 +22,7 @@ wb_add_test_program(slam_tests
     place_recognition/place_recognition_test.cc
     thesis/thesis_options_test.cc
   LIBS wb_slam
+  LONG "CoreEstimator.MergingRevisits*:CoreEstimator.TheGyroBiasTheLoopsMeasure*:CalibrateFromSpins.ACleanSpin*"
 )
 
 # The external estimator's tests talk to tests/slam/external/misbehaving_estimator.py,

@@ -117,7 +117,7 @@ void AddBagOptions(CLI::App* cmd, ReplayArgs* args) {
                 "sensor_msgs/msg/Imu, no whiskerbench metadata")
       ->group(group);
   bag_option("--topic-whiskers", &args->bag.topics.whiskers,
-             "WhiskerArray topic (default /whiskers; the RM3 Gazebo model's is /WhiskerStates)");
+             "WhiskerArray topic (default /whiskers, the RM3 driver's)");
   bag_option("--topic-odometry", &args->bag.topics.odometry, "Odometry topic (default /odom)");
   bag_option("--topic-imu", &args->bag.topics.imu, "Imu topic (default /imu)");
   bag_option("--topic-truth", &args->bag.topics.truth,
@@ -150,7 +150,7 @@ void AddReplayCommand(CLI::App& app) {
   auto args = std::make_shared<ReplayArgs>();
   CLI::App* cmd = app.add_subcommand(
       "replay", "Replay a dataset for one whisker configuration and estimator; write trajectories, map and metrics");
-  cmd->add_option("dataset", args->dataset, "Dataset written by 'whiskerbench simulate' (.mcap)")
+  cmd->add_option("dataset", args->dataset, "Dataset written by 'whiskerbench simulate' (.mcap), or a robot's bag (below)")
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", args->output_dir, "Run folder for groundtruth/odom/estimate.tum, map.pcd, "

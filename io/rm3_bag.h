@@ -27,7 +27,9 @@ namespace wb {
 
 // Where the bag keeps what the replay needs.
 struct Rm3BagTopics {
-  std::string whiskers = "/whiskers";  // the driver's topic; the RM3 Gazebo model's is /WhiskerStates
+  // The driver's topic. The RM3's Gazebo model publishes hinge angles on /WhiskerStates, which
+  // ForEachScan refuses: they are not fields.
+  std::string whiskers = "/whiskers";
   std::string odometry = "/odom";
   std::string imu = "/imu";
   std::string truth;  // "" when the bag has none

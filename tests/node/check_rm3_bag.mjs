@@ -16,15 +16,11 @@ import { parse } from "@foxglove/rosmsg";
 import { MessageReader } from "@foxglove/rosmsg2-serialization";
 import { readFile } from "node:fs/promises";
 import { isDeepStrictEqual, parseArgs } from "node:util";
+import { check, runChecks } from "./checks.mjs";
 import { decompressHandlers, openIndexedMcap } from "./indexed_mcap.mjs";
 
 const kHostileKinds = ["none", "error-storm", "missing-sensors", "seven-rows", "unsorted", "wrong-type"];
 const kSeparator = `\n${"=".repeat(80)}\nMSG: `;
-const failures = [];
-function check(condition, what) {
-  if (!condition) failures.push(what);
-  return condition;
-}
 
 const stampNs = (header) => BigInt(header.stamp.sec) * 1000000000n + BigInt(header.stamp.nanosec);
 const fieldsOf = (text) => JSON.stringify(
@@ -59,18 +55,12 @@ async function readMcap(path, topics) {
 
 // The WhiskerArray the bag should hold for one of the dataset's (write_rm3_bag.mjs, hostile variants).
 function expectedWhiskers(kind, message, inStorm) {
-  switch (kind) {
-    case "error-storm":
-      if (!inStorm) return message;
-      return { ...message,
-               whiskers: message.whiskers.map((w) => ({ ...w, has_error: w.pos.row_num < 5 || w.has_error })) };
-    case "missing-sensors":
-      return { ...message, whiskers: message.whiskers.filter((w) => w.pos.row_num !== w.pos.col_num) };
-    case "seven-rows":
-      return { ...message, num_mux: 7, whiskers: message.whiskers.filter((w) => w.pos.row_num < 7) };
-    default:
-      return message;
-  }
+  const kept = { "missing-sensors": (w) => w.pos.row_num !== w.pos.col_num, "seven-rows": (w) => w.pos.row_num < 7 };
+  const keep = kept[kind] ?? (() => true);
+  const flagged = (w) => kind === "error-storm" && inStorm && w.pos.row_num < 5;
+  return { ...message,
+           num_mux: kind === "seven-rows" ? 7 : message.num_mux,
+           whiskers: message.whiskers.filter(keep).map((w) => (flagged(w) ? { ...w, has_error: true } : w)) };
 }
 
 async function main({ dataset, bag, topics, compression, hostile }) {
@@ -307,13 +297,4 @@ try {
                 "[--compression none|zstd] [--hostile KIND]");
   process.exit(2);
 }
-try {
-  await main(options);
-} catch (error) {
-  failures.push(`exception: ${error?.stack ?? error}`);
-}
-if (failures.length > 0) {
-  console.error(`FAILED (${failures.length}):\n  ${failures.join("\n  ")}`);
-  process.exit(1);
-}
-console.log("OK");
+await runChecks(() => main(options));

@@ -1,5 +1,5 @@
 // Opens an MCAP file with @mcap/core's indexed reader, zstd and lz4 chunks decoded by the wasm packages
-// (shared by write_rm3_bag.mjs and check_rm3_bag.mjs).
+// (shared by the node readers, writer and checks).
 
 import { McapIndexedReader } from "@mcap/core";
 import { open } from "node:fs/promises";

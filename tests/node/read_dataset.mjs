@@ -10,40 +10,19 @@
 // Usage: node read_dataset.mjs <file.mcap> [expected chunk compression: none, zstd or lz4]
 //                              [expected /whiskers representation: Spherical or Cartesian]
 
-import { McapIndexedReader, McapStreamReader } from "@mcap/core";
+import { McapStreamReader } from "@mcap/core";
 import { parse } from "@foxglove/rosmsg";
 import { MessageReader } from "@foxglove/rosmsg2-serialization";
-import { open, readFile } from "node:fs/promises";
-import * as zstd from "@foxglove/wasm-zstd";
-import lz4 from "@foxglove/wasm-lz4";
+import { readFile } from "node:fs/promises";
+import { check, runChecks } from "./checks.mjs";
+import { decompressHandlers, openIndexedMcap } from "./indexed_mcap.mjs";
 
 const kNumWhiskers = 64;
 const kRm3PeriodNs = 50000000n;  // the RM3 driver's 20 Hz
-const failures = [];
-function check(condition, what) {
-  if (!condition) failures.push(what);
-}
 
 async function main(path, expectedCompression, expectedRepresentation) {
-  // The wasm modules load asynchronously; decompress fails before they have.
-  await Promise.all([zstd.isLoaded, lz4.isLoaded]);
-  const decompressHandlers = {
-    zstd: (buffer, decompressedSize) => zstd.decompress(buffer, Number(decompressedSize)),
-    lz4: (buffer, decompressedSize) => lz4(buffer, Number(decompressedSize)),
-  };
-
   // --- Indexed reader: summary, chunk indexes, message indexes.
-  const handle = await open(path, "r");
-  const readable = {
-    size: async () => BigInt((await handle.stat()).size),
-    read: async (offset, length) => {
-      const buffer = new Uint8Array(Number(length));
-      const { bytesRead } = await handle.read(buffer, 0, buffer.length, Number(offset));
-      if (bytesRead !== buffer.length) throw new Error(`short read at ${offset}`);
-      return buffer;
-    },
-  };
-  const indexed = await McapIndexedReader.Initialize({ readable, decompressHandlers });
+  const { reader: indexed, close } = await openIndexedMcap(path);
   check(indexed.header.profile === "ros2", `profile is '${indexed.header.profile}', expected 'ros2'`);
   check(indexed.chunkIndexes.length > 0, "no chunk indexes: file is not indexed");
   if (expectedCompression !== undefined) {
@@ -155,7 +134,7 @@ async function main(path, expectedCompression, expectedRepresentation) {
         `parameters say the /whiskers representation is '${representation}', expected '${expectedRepresentation}'`);
   checkRm3Whiskers(rm3, representation);
 
-  await handle.close();
+  await close();
 
   const compressions = [...new Set(indexed.chunkIndexes.map((c) => c.compression || "none"))].join(", ");
   console.log(`${path}: library '${indexed.header.library}', ${indexed.chunkIndexes.length} chunks (${compressions}), ` +
@@ -209,13 +188,4 @@ if (!path) {
   console.error("usage: node read_dataset.mjs <file.mcap> [none|zstd|lz4] [Spherical|Cartesian]");
   process.exit(2);
 }
-try {
-  await main(path, process.argv[3], process.argv[4]);
-} catch (error) {
-  failures.push(`exception: ${error?.stack ?? error}`);
-}
-if (failures.length > 0) {
-  console.error(`FAILED (${failures.length}):\n  ${failures.join("\n  ")}`);
-  process.exit(1);
-}
-console.log("OK");
+await runChecks(() => main(path, process.argv[3], process.argv[4]));

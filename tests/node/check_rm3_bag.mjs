@@ -18,6 +18,7 @@ import { readFile } from "node:fs/promises";
 import { isDeepStrictEqual, parseArgs } from "node:util";
 import { check, runChecks } from "./checks.mjs";
 import { decompressHandlers, openIndexedMcap } from "./indexed_mcap.mjs";
+import { kRm3BagOptions } from "./rm3_bag_options.mjs";
 
 const kHostileKinds = ["none", "error-storm", "missing-sensors", "seven-rows", "unsorted", "wrong-type"];
 const kSeparator = `\n${"=".repeat(80)}\nMSG: `;
@@ -260,19 +261,12 @@ async function main({ dataset, bag, topics, compression, hostile }) {
 }
 
 function parseCommandLine(argv) {
-  const { values, positionals } = parseArgs({
+  const { values: given, positionals } = parseArgs({
     args: argv,
     allowPositionals: true,
-    options: {
-      "whiskers-topic": { type: "string", default: "/whiskers" },
-      "odometry-topic": { type: "string", default: "/odometry/wheels" },
-      "imu-topic": { type: "string", default: "/imu/data" },
-      "truth-topic": { type: "string", default: "/aruco/pose" },
-      "no-truth": { type: "boolean", default: false },
-      "compression": { type: "string", default: "zstd" },
-      "hostile": { type: "string", default: "none" },
-    },
+    options: kRm3BagOptions,
   });
+  const values = { ...given, "truth-topic": given["truth-topic"] ?? "/aruco/pose", hostile: given.hostile ?? "none" };
   if (positionals.length !== 2) {
     throw new Error(`expected two paths, <dataset.mcap> <bag.mcap>; got ${positionals.length}`);
   }

@@ -32,6 +32,7 @@ import { resolve } from "node:path";
 import { parseArgs } from "node:util";
 import * as zstd from "@foxglove/wasm-zstd";
 import { openIndexedMcap } from "./indexed_mcap.mjs";
+import { kRm3BagOptions } from "./rm3_bag_options.mjs";
 
 const kUsage = `usage: node write_rm3_bag.mjs <dataset.mcap> <out.mcap> [options]
   --whiskers-topic T   WhiskerArray topic (default /whiskers; the RM3's Gazebo side uses /WhiskerStates)
@@ -223,15 +224,7 @@ function parseCommandLine(argv) {
     parsed = parseArgs({
       args: argv,
       allowPositionals: true,
-      options: {
-        "whiskers-topic": { type: "string", default: "/whiskers" },
-        "odometry-topic": { type: "string", default: "/odometry/wheels" },
-        "imu-topic": { type: "string", default: "/imu/data" },
-        "truth-topic": { type: "string" },
-        "no-truth": { type: "boolean", default: false },
-        "compression": { type: "string", default: "zstd" },
-        "hostile": { type: "string" },
-      },
+      options: kRm3BagOptions,
     });
   } catch (error) {
     throw new UsageError(error.message);

@@ -10,6 +10,7 @@ add_library(wb_io
   dataset_writer.cc
   internal/dataset_header.cc
   internal/frame_assembler.cc
+  internal/frame_messages.cc
   internal/mcap_compression.cc
   internal/mcap_data_section.cc
   internal/mcap_records.cc

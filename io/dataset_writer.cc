@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "io/internal/dataset_format.h"
+#include "io/internal/frame_messages.h"
 #include "io/ros_messages.h"
 
 namespace wb {
@@ -17,59 +18,20 @@ namespace {
 using dataset_format::kReservedMetadataKeys;
 using dataset_format::WhiskerFrameId;
 
-// QoS as rosbag2 stores it [rosbag2: metadata_io.cpp, test resources]: "" = default; /tf_static is
-// latched (durability 1 = transient_local) so late subscribers get it.
-constexpr const char* kTransientLocalQos =
-    "- history: 3\n  depth: 0\n  reliability: 1\n  durability: 1\n  deadline:\n    sec: 0\n"
-    "    nsec: 0\n  lifespan:\n    sec: 0\n    nsec: 0\n  liveliness: 1\n"
-    "  liveliness_lease_duration:\n    sec: 0\n    nsec: 0\n"
-    "  avoid_ros_namespace_conventions: false";
+using internal::kTransientLocalQos;
+using internal::ToPoint;
+using internal::ToPose;
+using internal::ToQuaternion;
+using internal::ToTransformStamped;
+using internal::ToVector3;
+using internal::WheelOdometry;
 
-// RM3 covariances [rm3-ros: messages_preparer_for_filtering.py]:
-// kinematic velocity estimate and BNO080 gyro / accelerometer.
-constexpr double kOdomVxVariance = 0.025;  // (m/s)^2
-constexpr double kOdomVyVariance = 0.005;  // (m/s)^2
-constexpr double kOdomWzVariance = 0.05;   // (rad/s)^2
-constexpr double kGyroVariance = 0.0027;   // (rad/s)^2
-constexpr double kAccelVariance = 0.09;    // (m/s^2)^2
-// Variance for the dimensions planar odometry does not observe (z, roll,
-// pitch): large, as ROS planar odometry drivers do, so filters ignore them.
-constexpr double kNotObservedVariance = 1e6;
+// BNO080 gyro and accelerometer covariances [rm3-ros: messages_preparer_for_filtering.py].
+constexpr double kGyroVariance = 0.0027;  // (rad/s)^2
+constexpr double kAccelVariance = 0.09;   // (m/s^2)^2
 
 // Shortest round-trip decimal text of a number, the same on every run.
 std::string NumberText(double value) { return nlohmann::json(value).dump(); }
-
-ros::Vector3 ToVector3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-ros::Point ToPoint(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
-
-ros::Quaternion ToQuaternion(const Eigen::Matrix3d& R) {
-  Eigen::Quaterniond q(R);
-  q.normalize();
-  // q and -q are the same rotation; pick w >= 0 so equal poses print equally.
-  if (q.w() < 0) q.coeffs() = -q.coeffs();
-  return {q.x(), q.y(), q.z(), q.w()};
-}
-
-ros::Pose ToPose(const Eigen::Isometry3d& T) {
-  return {ToPoint(T.translation()), ToQuaternion(T.linear())};
-}
-
-ros::TransformStamped ToTransformStamped(const ros::Header& header, const std::string& child,
-                                         const Eigen::Isometry3d& T_parent_child) {
-  ros::TransformStamped t;
-  t.header = header;
-  t.child_frame_id = child;
-  t.transform.translation = ToVector3(T_parent_child.translation());
-  t.transform.rotation = ToQuaternion(T_parent_child.linear());
-  return t;
-}
-
-// 6x6 row-major covariance with the given diagonal.
-std::array<double, 36> DiagonalCovariance6(const std::array<double, 6>& diagonal) {
-  std::array<double, 36> covariance{};
-  for (int i = 0; i < 6; ++i) covariance[i * 7] = diagonal[i];
-  return covariance;
-}
 
 std::array<double, 9> DiagonalCovariance3(double variance) {
   std::array<double, 9> covariance{};
@@ -105,22 +67,6 @@ ros::Odometry GroundTruthOdometry(const SimFrame& frame, const ros::Time& stamp)
   truth.pose.pose = ToPose(frame.T_world_robot);
   truth.twist.twist = {ToVector3(frame.v_robot_mps), ToVector3(frame.w_robot_radps)};
   return truth;
-}
-
-// Odometry: pose covariance is not modelled (0) except the unobserved
-// z/roll/pitch; twist has the RM3 kinematic variances [rm3-ros: messages_preparer_for_filtering.py].
-ros::Odometry WheelOdometry(const SimFrame& frame, const ros::Time& stamp) {
-  ros::Odometry odom;
-  odom.header = {stamp, "odom"};
-  odom.child_frame_id = "base_link";
-  odom.pose.pose = ToPose(frame.T_odom_robot);
-  odom.pose.covariance = DiagonalCovariance6(
-      {0, 0, kNotObservedVariance, kNotObservedVariance, kNotObservedVariance, 0});
-  odom.twist.twist = {ToVector3(frame.odom_v_robot_mps), ToVector3(frame.odom_w_robot_radps)};
-  odom.twist.covariance =
-      DiagonalCovariance6({kOdomVxVariance, kOdomVyVariance, kNotObservedVariance,
-                           kNotObservedVariance, kNotObservedVariance, kOdomWzVariance});
-  return odom;
 }
 
 // IMU: no orientation estimate, marked by covariance[0] = -1 (REP-145).

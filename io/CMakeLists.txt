@@ -1,11 +1,12 @@
 # File formats: CDR, ROS 2 messages, MCAP reader and writer, the dataset reader
-# and writer, TUM trajectories, PCD maps. No Bullet, no SLAM.
+# and writer, the contact export (ROS 2 SLAM input), TUM trajectories, PCD maps. No Bullet, no SLAM.
 find_package(ZLIB REQUIRED)  # CRC-32 of MCAP chunks and data section
 # MCAP chunk compression: zstd, and lz4 in its frame format [mcap-spec: Records, Chunk].
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 add_library(wb_io
   cdr.cc
+  contacts_writer.cc
   dataset_reader.cc
   dataset_writer.cc
   internal/dataset_header.cc

@@ -110,6 +110,30 @@ constexpr NamedMsgText kNavSensorTfMsgTexts[] = {
      "float64[] position\n"
      "float64[] velocity\n"
      "float64[] effort\n"},
+    // ROS 2 Humble's [ros2-interfaces: sensor_msgs/msg/PointCloud2.msg, PointField.msg], constants included.
+    {"sensor_msgs/PointCloud2",
+     "std_msgs/Header header\n"
+     "uint32 height\n"
+     "uint32 width\n"
+     "sensor_msgs/PointField[] fields\n"
+     "bool is_bigendian\n"
+     "uint32 point_step\n"
+     "uint32 row_step\n"
+     "uint8[] data\n"
+     "bool is_dense\n"},
+    {"sensor_msgs/PointField",
+     "uint8 INT8 = 1\n"
+     "uint8 UINT8 = 2\n"
+     "uint8 INT16 = 3\n"
+     "uint8 UINT16 = 4\n"
+     "uint8 INT32 = 5\n"
+     "uint8 UINT32 = 6\n"
+     "uint8 FLOAT32 = 7\n"
+     "uint8 FLOAT64 = 8\n"
+     "string name\n"
+     "uint32 offset\n"
+     "uint8 datatype\n"
+     "uint32 count\n"},
     {"tf2_msgs/TFMessage", "geometry_msgs/TransformStamped[] transforms\n"},
 };
 

@@ -149,6 +149,37 @@ struct JointState {
   auto WireFields() { return std::tie(header, name, position, velocity, effort); }
 };
 
+// One channel of a PointCloud2's points; datatype is one of the constants, as ROS 2 Humble
+// defines them [ros2-interfaces: sensor_msgs/msg/PointField.msg].
+struct PointField {
+  static constexpr std::string_view kTypeName = "sensor_msgs/msg/PointField";
+  static constexpr size_t kMinCdrBytes = 14;  // string (length + NUL), uint32, uint8, uint32, without padding
+  static constexpr uint8_t kInt8 = 1, kUint8 = 2, kInt16 = 3, kUint16 = 4, kInt32 = 5, kUint32 = 6, kFloat32 = 7,
+                           kFloat64 = 8;
+  std::string name;
+  uint32_t offset = 0;  // bytes from the start of a point
+  uint8_t datatype = 0;
+  uint32_t count = 0;   // elements of the field
+  auto WireFields() { return std::tie(name, offset, datatype, count); }
+};
+
+// Points as a binary blob laid out by `fields`: height rows of width points, point_step bytes a point.
+struct PointCloud2 {
+  static constexpr std::string_view kTypeName = "sensor_msgs/msg/PointCloud2";
+  Header header;
+  uint32_t height = 0;
+  uint32_t width = 0;
+  std::vector<PointField> fields;
+  bool is_bigendian = false;
+  uint32_t point_step = 0;  // bytes a point
+  uint32_t row_step = 0;    // bytes a row
+  std::vector<uint8_t> data;  // row_step * height bytes
+  bool is_dense = false;      // no invalid (non-finite) points
+  auto WireFields() {
+    return std::tie(header, height, width, fields, is_bigendian, point_step, row_step, data, is_dense);
+  }
+};
+
 struct TFMessage {
   static constexpr std::string_view kTypeName = "tf2_msgs/msg/TFMessage";
   std::vector<TransformStamped> transforms;

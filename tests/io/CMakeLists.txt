@@ -1,6 +1,6 @@
 wb_add_test_program(io_tests
-  SOURCES cdr_test.cc dataset_reader_test.cc dataset_writer_test.cc mcap_compression_test.cc mcap_options_test.cc
-          rm3_whiskers_test.cc
+  SOURCES cdr_test.cc contacts_writer_test.cc dataset_reader_test.cc dataset_writer_test.cc mcap_compression_test.cc
+          mcap_options_test.cc rm3_whiskers_test.cc
           mcap_writer_test.cc
           pcd_test.cc trajectory_test.cc
   LIBS wb_io)

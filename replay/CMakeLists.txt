@@ -1,6 +1,8 @@
 # The replay harness: a dataset through the sensor front end into one
-# estimator, scored against ground truth, written as a run folder.
+# estimator, scored against ground truth, written as a run folder; the same
+# front end's contacts exported for a ROS 2 SLAM (contact_export.h).
 add_library(wb_replay
+  contact_export.cc
   dataset_parameters.cc
   decoded_recording.cc
   frame_poses.cc

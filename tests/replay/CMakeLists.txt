@@ -1,6 +1,6 @@
 wb_add_test_program(replay_tests
-  SOURCES ../common/broken_rule.cc decoded_recording_test.cc metrics_options_test.cc metrics_test.cc replay_options_test.cc
-          replay_run_test.cc run_outputs_test.cc
+  SOURCES ../common/broken_rule.cc contact_export_test.cc decoded_recording_test.cc metrics_options_test.cc
+          metrics_test.cc replay_options_test.cc replay_run_test.cc run_outputs_test.cc
           run_result_test.cc run_scoring_test.cc sensor_front_end_test.cc trajectory_score_test.cc
   LIBS wb_replay wb_simulator
   LONG "Replay.ListsEveryAcceptedLoopClosureWithItsErrorAgainstTheTruth")

@@ -2,6 +2,7 @@ add_executable(whiskerbench
   whiskerbench.cc
   calibrate_command.cc
   estimators_command.cc
+  export_command.cc
   merge_command.cc
   json_argument.cc
   render_command.cc

@@ -16,6 +16,7 @@ void AddCalibrateCommand(CLI::App& app);
 void AddEstimatorsCommand(CLI::App& app);
 void AddMergeCommand(CLI::App& app);
 void AddScoreCommand(CLI::App& app);
+void AddExportCommand(CLI::App& app);
 
 // --exec-timeout, which replay and study share (ReplayOptions::exec_reply_timeout_s).
 void AddExecTimeoutOption(CLI::App* cmd, double* reply_timeout_s);

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   wb::AddTracksCommand(app);
   wb::AddReplayCommand(app);
   wb::AddScoreCommand(app);
+  wb::AddExportCommand(app);
   wb::AddStudyCommand(app);
   wb::AddMergeCommand(app);
   wb::AddRenderCommand(app);

@@ -48,6 +48,40 @@ add_test(NAME cli.replay_scores_a_simulated_dataset
          COMMAND $<TARGET_FILE:whiskerbench> replay ${simulated} --config S2 --quiet -o ${CMAKE_CURRENT_BINARY_DIR}/replay_run)
 set_tests_properties(cli.replay_scores_a_simulated_dataset PROPERTIES FIXTURES_SETUP replay_run FIXTURES_REQUIRED simulated_dataset
                      PASS_REGULAR_EXPRESSION "odom_rmse_m" LABELS integration)
+# export: what the replay's estimators see, for a ROS 2 SLAM (docs/dataset.md, "Export for ROS 2 SLAM").
+set(exported ${CMAKE_CURRENT_BINARY_DIR}/export)
+add_test(NAME cli.export_writes_the_same_bytes_twice_and_a_refusal_or_sigint_leaves_nothing
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/export_contacts.sh $<TARGET_FILE:whiskerbench> ${simulated} ${exported})
+set_tests_properties(cli.export_writes_the_same_bytes_twice_and_a_refusal_or_sigint_leaves_nothing PROPERTIES
+                     FIXTURES_SETUP exported_contacts FIXTURES_REQUIRED simulated_dataset LABELS integration)
+if(NODE_EXECUTABLE AND EXISTS ${WB_NODE_TESTS_DIR}/node_modules)
+  add_test(NAME cli.independent_reader_decodes_the_exported_contacts
+           COMMAND ${NODE_EXECUTABLE} ${WB_NODE_TESTS_DIR}/read_contacts.mjs ${exported}/contacts.mcap ${simulated}
+                   ${exported}/contacts.txt)
+  set_tests_properties(cli.independent_reader_decodes_the_exported_contacts PROPERTIES
+                       FIXTURES_REQUIRED "simulated_dataset;exported_contacts" LABELS integration)
+else()
+  message(STATUS "cli.independent_reader_decodes_the_exported_contacts skipped: node or tests/node/node_modules "
+                 "missing")
+endif()
+add_test(NAME cli.export_rejects_an_unknown_configuration
+         COMMAND ${expect_failure} "unknown whisker configuration 'N9'"
+                 $<TARGET_FILE:whiskerbench> export ${simulated} --config N9 -o ${CMAKE_CURRENT_BINARY_DIR}/never.mcap)
+add_test(NAME cli.export_rejects_an_unwritable_output
+         COMMAND ${expect_failure} "cannot create '/nonexistent-dir/contacts.mcap.partial-"
+                 $<TARGET_FILE:whiskerbench> export ${simulated} -o /nonexistent-dir/contacts.mcap)
+set_tests_properties(cli.export_rejects_an_unknown_configuration cli.export_rejects_an_unwritable_output PROPERTIES
+                     FIXTURES_REQUIRED simulated_dataset LABELS unit)
+add_test(NAME cli.export_rejects_a_missing_dataset
+         COMMAND ${expect_failure} "dataset: File does not exist: /nonexistent-dir/line.mcap"
+                 $<TARGET_FILE:whiskerbench> export /nonexistent-dir/line.mcap
+                 -o ${CMAKE_CURRENT_BINARY_DIR}/never.mcap)
+add_test(NAME cli.export_rejects_an_unknown_compression
+         COMMAND ${expect_failure} "--compression: xz not in {none,zstd,lz4}"
+                 $<TARGET_FILE:whiskerbench> export ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.sh --compression xz
+                 -o ${CMAKE_CURRENT_BINARY_DIR}/never.mcap)
+set_tests_properties(cli.export_rejects_a_missing_dataset cli.export_rejects_an_unknown_compression PROPERTIES
+                     LABELS unit)
 add_test(NAME cli.replay_rejects_an_unknown_configuration
          COMMAND ${expect_failure} "unknown whisker configuration 'N9'" $<TARGET_FILE:whiskerbench> replay ${simulated} --config N9 -o ${CMAKE_CURRENT_BINARY_DIR}/never)
 set_tests_properties(cli.replay_rejects_an_unknown_configuration PROPERTIES FIXTURES_REQUIRED simulated_dataset LABELS unit)
@@ -168,7 +202,7 @@ add_test(NAME cli.replay_rejects_a_mast_fault_it_cannot_inject
 set_tests_properties(cli.calibrate_rejects_a_file_that_is_not_a_dataset cli.calibration_study_rejects_an_unknown_place
                      cli.simulate_rejects_a_unit_fault_as_a_mast_fault PROPERTIES LABELS unit)
 set_tests_properties(cli.replay_rejects_a_mast_fault_it_cannot_inject PROPERTIES FIXTURES_REQUIRED simulated_dataset LABELS unit)
-foreach(subcommand simulate tracks replay score study merge render calibrate estimators)
+foreach(subcommand simulate tracks replay score export study merge render calibrate estimators)
   add_test(NAME cli.${subcommand}_has_help COMMAND $<TARGET_FILE:whiskerbench> ${subcommand} --help)
   set_tests_properties(cli.${subcommand}_has_help PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "Usage")
 endforeach()

@@ -8,13 +8,13 @@
 //
 // Usage: node read_contacts.mjs <contacts.mcap> <dataset.mcap> <the export command's output.txt>
 
-import { McapIndexedReader, McapStreamReader } from "@mcap/core";
+import { McapStreamReader } from "@mcap/core";
 import { parse } from "@foxglove/rosmsg";
 import { MessageReader } from "@foxglove/rosmsg2-serialization";
 import { createHash } from "node:crypto";
-import { open, readFile } from "node:fs/promises";
-import * as zstd from "@foxglove/wasm-zstd";
-import lz4 from "@foxglove/wasm-lz4";
+import { readFile } from "node:fs/promises";
+import { check, runChecks } from "./checks.mjs";
+import { decompressHandlers, openIndexedMcap } from "./indexed_mcap.mjs";
 
 const kTopics = {
   "/whiskers/contacts": "sensor_msgs/msg/PointCloud2",
@@ -29,29 +29,7 @@ const kFields = [
   { name: "whisker", offset: 12, datatype: 4, count: 1 },  // UINT16
 ];
 const kMaxTipDistanceM = 1.5;  // the RM3 is about 0.8 m long, its masts 0.15 m: a tip farther away is garbage
-const failures = [];
-function check(condition, what) {
-  if (!condition) failures.push(what);
-}
 
-async function indexedReader(path) {
-  await Promise.all([zstd.isLoaded, lz4.isLoaded]);
-  const decompressHandlers = {
-    zstd: (buffer, size) => zstd.decompress(buffer, Number(size)),
-    lz4: (buffer, size) => lz4(buffer, Number(size)),
-  };
-  const handle = await open(path, "r");
-  const readable = {
-    size: async () => BigInt((await handle.stat()).size),
-    read: async (offset, length) => {
-      const buffer = new Uint8Array(Number(length));
-      const { bytesRead } = await handle.read(buffer, 0, buffer.length, Number(offset));
-      if (bytesRead !== buffer.length) throw new Error(`${path}: short read at ${offset}`);
-      return buffer;
-    },
-  };
-  return { reader: await McapIndexedReader.Initialize({ readable, decompressHandlers }), handle, decompressHandlers };
-}
 
 // topic -> [{ logTime, decoded }] in file order, each decoded with its schema in the file.
 async function decodeAll(reader, topics) {
@@ -157,7 +135,7 @@ function checkTransforms(byTopic, datasetTopics, summary) {
 
 async function main(contactsPath, datasetPath, summaryPath) {
   const summary = parseSummary(await readFile(summaryPath, "utf8"));
-  const { reader, handle, decompressHandlers } = await indexedReader(contactsPath);
+  const { reader, close } = await openIndexedMcap(contactsPath);
   check(reader.header.profile === "ros2", `profile '${reader.header.profile}'`);
   check(reader.header.library.startsWith("whiskerbench "), `library '${reader.header.library}'`);
   check(reader.chunkIndexes.length > 0 && reader.statistics !== undefined, "the file is not indexed");
@@ -171,7 +149,7 @@ async function main(contactsPath, datasetPath, summaryPath) {
   checkPointFieldConstants(reader);
   const byTopic = await decodeAll(reader);
 
-  const dataset = await indexedReader(datasetPath);
+  const dataset = await openIndexedMcap(datasetPath);
   const datasetTopics = await decodeAll(dataset.reader, ["/odom", "/tf_static"]);
   const datasetOdom = datasetTopics.get("/odom");
   const recordedOdom = new Map(datasetOdom.map(({ logTime, decoded }) => [logTime, decoded]));
@@ -209,7 +187,7 @@ async function main(contactsPath, datasetPath, summaryPath) {
   for (let record; (record = stream.nextRecord()); ) streamed += record.type === "Message" ? 1 : 0;
   check(stream.done() && BigInt(streamed) === reader.statistics?.messageCount,
         `stream reader: ${streamed} messages, statistics say ${reader.statistics?.messageCount}`);
-  await Promise.all([handle.close(), dataset.handle.close()]);
+  await Promise.all([close(), dataset.close()]);
   console.log(`${contactsPath}: ${clouds.length} clouds, ${points} points of ${enabled.size} whiskers, ` +
               `${odom.length} /odom, ${byTopic.get("/tf")?.length} /tf`);
 }
@@ -219,13 +197,4 @@ if (!summaryPath) {
   console.error("usage: node read_contacts.mjs <contacts.mcap> <dataset.mcap> <the export command's output.txt>");
   process.exit(2);
 }
-try {
-  await main(contactsPath, datasetPath, summaryPath);
-} catch (error) {
-  failures.push(`exception: ${error?.stack ?? error}`);
-}
-if (failures.length > 0) {
-  console.error(`FAILED (${failures.length}):\n  ${failures.join("\n  ")}`);
-  process.exit(1);
-}
-console.log("OK");
+await runChecks(() => main(contactsPath, datasetPath, summaryPath));

@@ -1,6 +1,7 @@
 #include "io/rm3_bag.h"
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string_view>
 
@@ -203,10 +204,17 @@ Rm3BagReader::Rm3BagReader(const std::string& path, const Rm3BagTopics& topics) 
 uint64_t Rm3BagReader::ForEachScan(const std::function<void(const Rm3WhiskerScan&)>& on_scan) const {
   uint64_t scans = 0;
   int64_t previous_ns = 0;
+  std::array<std::optional<std::array<int16_t, 3>>, kNumWhiskers> last_lsb;  // for Rm3UnfoldCartesian
   mcap_.ForEachMessage([&](const McapMessage& m) {
     if (m.channel_id != whiskers_channel_) return;
-    const Rm3WhiskerScan scan =
-        ScanOf(path(), topics_.whiskers, Decode<ros::WhiskerArray>(path(), topics_.whiskers, m));
+    Rm3WhiskerScan scan = ScanOf(path(), topics_.whiskers, Decode<ros::WhiskerArray>(path(), topics_.whiskers, m));
+    for (size_t w = 0; w < kNumWhiskers; ++w) {
+      if (!scan.present.test(w) || scan.has_error.test(w)) continue;
+      if (scan.representation == Rm3Representation::kCartesian && last_lsb[w]) {
+        scan.reading_lsb[w] = Rm3UnfoldCartesian(scan.reading_lsb[w], *last_lsb[w]);
+      }
+      last_lsb[w] = scan.reading_lsb[w];
+    }
     if (scans > 0) CheckIncreasing(path(), topics_.whiskers, previous_ns, scan.stamp_ns);
     previous_ns = scan.stamp_ns;
     ++scans;

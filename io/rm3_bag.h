@@ -76,7 +76,8 @@ class Rm3BagReader {
   const std::vector<BagImuSample>& imu() const { return imu_; }
   const std::vector<BagPose>& truth() const { return truth_; }  // T_world_robot; empty without
 
-  // Calls 'on_scan' for each WhiskerArray in file order and returns their number. Checks each:
+  // Calls 'on_scan' for each WhiskerArray in file order and returns their number; Cartesian
+  // readings are unfolded against each unit's previous one (Rm3UnfoldCartesian). Checks each:
   // stamps strictly increasing, representation Spherical or Cartesian, num_mux and num_sensors
   // at most 8, each entry's row below num_mux and column below num_sensors, no whisker twice,
   // finite values. Throws after the earlier scans have been passed on.

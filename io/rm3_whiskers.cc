@@ -60,6 +60,18 @@ std::array<int16_t, 3> Rm3ReadingFromValues(const std::array<float, 3>& values, 
   return reading_lsb;
 }
 
+std::array<int16_t, 3> Rm3UnfoldCartesian(const std::array<int16_t, 3>& reported_lsb,
+                                         const std::array<int16_t, 3>& previous_lsb) {
+  double to_reported = 0, to_negated = 0;
+  for (size_t a = 0; a < 3; ++a) {
+    to_reported += std::pow(double{reported_lsb[a]} - previous_lsb[a], 2);
+    to_negated += std::pow(-double{reported_lsb[a]} - previous_lsb[a], 2);
+  }
+  if (to_reported <= to_negated) return reported_lsb;
+  return {static_cast<int16_t>(-reported_lsb[0]), static_cast<int16_t>(-reported_lsb[1]),
+          static_cast<int16_t>(-reported_lsb[2])};
+}
+
 Rm3WhiskerArrayBuilder::Rm3WhiskerArrayBuilder(Rm3Representation representation)
     : representation_(representation) {}
 

@@ -45,9 +45,15 @@ std::array<float, 3> Rm3WhiskerValues(const std::array<int16_t, 3>& reading_lsb,
 
 // The raw reading (LSB, rounded, within int16) that the driver's x, y, z stand for: the inverse of
 // Rm3WhiskerValues. Exact for Spherical up to float32 rounding (well under half an LSB). Cartesian
-// values are taken as they are: the driver's negation of a field with z < 0 cannot be undone,
-// and the bench's units keep z > 0 over their deflection range (docs/dataset.md).
+// values come back as reported, i.e. negated where the field's z was < 0 (a strongly deflected
+// mast: 2.5 % of the line track's readings); Rm3UnfoldCartesian undoes that.
 std::array<int16_t, 3> Rm3ReadingFromValues(const std::array<float, 3>& values, Rm3Representation representation);
+
+// Of a Cartesian reading as reported (z >= 0) and its negation, the one nearer the unit's previous
+// reading: the field moves little in the driver's 50 ms, and where z changes sign x and y are large,
+// so the two candidates lie far apart. A unit's first reading is at rest, where z > 0.
+std::array<int16_t, 3> Rm3UnfoldCartesian(const std::array<int16_t, 3>& reported_lsb,
+                                         const std::array<int16_t, 3>& previous_lsb);
 
 // Builds one WhiskerArray per driver cycle and keeps the driver's per-sensor error state.
 class Rm3WhiskerArrayBuilder {

@@ -116,6 +116,17 @@ TEST(Rm3ReadingFromValues, UndoesTheDriversSphericalAndCartesianValuesToTheSameL
   }
 }
 
+TEST(Rm3UnfoldCartesian, TurnsAReportedFieldBackWhereTheDriverNegatedItAndLeavesItElsewhere) {
+  const std::array<int16_t, 3> previous{900, -300, 40};
+  const std::array<int16_t, 3> negated_z{930, -310, -20};  // the true field: its z went below 0
+  const auto reported = Rm3ReadingFromValues(Rm3WhiskerValues(negated_z, Rm3Representation::kCartesian),
+                                             Rm3Representation::kCartesian);
+  ASSERT_EQ(reported, (std::array<int16_t, 3>{-930, 310, 20}));
+  EXPECT_EQ(Rm3UnfoldCartesian(reported, previous), negated_z);
+  const std::array<int16_t, 3> positive_z{880, -290, 60};
+  EXPECT_EQ(Rm3UnfoldCartesian(positive_z, previous), positive_z);
+}
+
 TEST(Rm3BagReader, ReadsTheOdometryTheImuTheTruthAndEachArraysWhiskersByRowAndColumn) {
   SmallBag bag;
   const std::array<int16_t, 3> reading{120, -40, 500};

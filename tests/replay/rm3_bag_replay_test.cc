@@ -20,25 +20,28 @@ namespace wb {
 namespace {
 
 // The first 30 s of the line track (seed 7) at the RM3 driver's 20 Hz: past the first box.
-const std::string& LineAt20Hz() {
-  static const std::string path = [] {
-    const std::string p = ::testing::TempDir() + "/rm3_bag_line_20hz.mcap";
-    SimulationOptions options;
-    options.track.name = "line";
-    options.max_duration_s = 30.0;
-    options.sensor_rate_hz = 20.0;
-    DatasetWriter writer(p, MakeDatasetInfo(options, "whiskerbench test"));
-    Simulate(options, [&](const SimFrame& frame) { writer.Write(frame); });
-    writer.Close();
-    return p;
-  }();
+std::string RecordLineAt20Hz(const std::string& name, Rm3Representation representation) {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  SimulationOptions options;
+  options.track.name = "line";
+  options.max_duration_s = 30.0;
+  options.sensor_rate_hz = 20.0;
+  options.rm3_representation = representation;
+  DatasetWriter writer(path, MakeDatasetInfo(options, "whiskerbench test"));
+  Simulate(options, [&](const SimFrame& frame) { writer.Write(frame); });
+  writer.Close();
   return path;
 }
 
-Rm3BagReplayOptions DatasetAsBag() {
+const std::string& LineAt20Hz() {
+  static const std::string path = RecordLineAt20Hz("rm3_bag_line_20hz.mcap", Rm3Representation::kSpherical);
+  return path;
+}
+
+Rm3BagReplayOptions DatasetAsBag(const std::string& dataset = LineAt20Hz()) {
   Rm3BagReplayOptions bag;
   bag.topics = {"/whiskers", "/odom", "/imu", "/ground_truth/odom"};
-  bag.units_from = LineAt20Hz();
+  bag.units_from = dataset;
   return bag;
 }
 
@@ -63,6 +66,17 @@ TEST(Rm3BagReplay, ADatasetReadAsAnRm3BagGivesTheDatasetsOwnOdometryAndEstimate)
               dataset.run.per_loop.back().estimate.up_to_loop_end.rmse_m, 1e-9);
   EXPECT_EQ(bag.run.map_points, dataset.run.map_points);
   EXPECT_EQ(bag.run.loop_closures.accepted, dataset.run.loop_closures.accepted);
+}
+
+TEST(Rm3BagReplay, TheCartesianRepresentationGivesTheDatasetsOwnEstimateToo) {
+  const std::string cartesian = RecordLineAt20Hz("rm3_bag_line_20hz_cartesian.mcap", Rm3Representation::kCartesian);
+  const ReplayResult dataset = RunReplay(cartesian, Core(), ::testing::TempDir() + "/rm3_bag_cartesian_dataset_run");
+  const ReplayResult bag =
+      RunBagReplay(cartesian, DatasetAsBag(cartesian), Core(), ::testing::TempDir() + "/rm3_bag_cartesian_run");
+  EXPECT_EQ(bag.run.bag->representation, "Cartesian");
+  EXPECT_NEAR(bag.run.per_loop.back().estimate.up_to_loop_end.rmse_m,
+              dataset.run.per_loop.back().estimate.up_to_loop_end.rmse_m, 1e-9);
+  EXPECT_EQ(bag.run.map_points, dataset.run.map_points);
 }
 
 TEST(Rm3BagReplay, ABagWithoutGroundTruthIsReplayedAndWrittenButNotScored) {

@@ -14,9 +14,19 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // The statistics of the runs `in_group` selects, a seed's value being their mean.
 // Appends nothing for a group without runs.
+// The group a statistic is of: track, configuration, estimator, fault case ("" = every one).
+struct GroupKey {
+  std::string track, config, estimator, faults;
+};
+
 void AddGroup(const StudyPlan& plan, const std::vector<StudyRunRecord>& runs,
-              const std::function<bool(const StudyRunRecord&)>& in_group, SeedStatistics s,
+              const std::function<bool(const StudyRunRecord&)>& in_group, const GroupKey& key,
               std::vector<SeedStatistics>* all) {
+  SeedStatistics s;
+  s.track = key.track;
+  s.config = key.config;
+  s.estimator = key.estimator;
+  s.faults = key.faults;
   std::vector<double> per_seed;
   for (uint64_t seed : plan.seeds) {
     double sum = 0.0;

@@ -1,6 +1,9 @@
 #include <sys/resource.h>
 
 #include <cstdio>
+#include <functional>
+#include <stdexcept>
+#include <string>
 #include <memory>
 
 #include "apps/commands.h"
@@ -54,6 +57,17 @@ void PrintScores(const RunResult& run) {
               run.tip_error.median_m * 1e3, run.tip_error.max_m * 1e3, run.tip_error.count);
 }
 
+// A dataset's replay; a file without our metadata is probably a robot's bag, which the error says.
+ReplayResult RunDatasetReplay(const ReplayArgs& args, const std::function<void(double)>& on_progress) {
+  try {
+    return RunReplay(args.dataset, args.options, args.output_dir, on_progress);
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    if (what.find("no 'whiskerbench' metadata record") == std::string::npos) throw;
+    throw std::runtime_error(what + "; a robot's bag replays with --rm3-bag or --topic-* (docs/dataset.md)");
+  }
+}
+
 void RunReplayCommand(ReplayArgs& args) {
   if (!args.estimator_parameters.empty()) {
     args.options.estimator_parameters = ReadJsonObjectArgument(args.estimator_parameters, "--slam-params");
@@ -72,7 +86,7 @@ void RunReplayCommand(ReplayArgs& args) {
   };
   const ReplayResult result = args.rm3_bag
                                   ? RunBagReplay(args.dataset, args.bag, args.options, args.output_dir, on_progress)
-                                  : RunReplay(args.dataset, args.options, args.output_dir, on_progress);
+                                  : RunDatasetReplay(args, on_progress);
   if (!args.quiet) progress.Finish();
   std::printf("run          %s (configuration %s, estimator %s)\n", args.output_dir.c_str(),
               args.options.configuration.c_str(), args.options.estimator.c_str());

@@ -77,6 +77,10 @@ expect_failure() {  # PATTERN OUT BAG
   [ ! -e "$out/result.json" ] || { echo "$out/result.json was written"; exit 1; }
   cat err.txt
 }
+# Without a bag option the file is taken for a dataset, and the error says how to replay a bag.
+if "$wb" replay bag.mcap --quiet -o as_dataset 2>err.txt >/dev/null; then echo "bag replayed as a dataset"; exit 1; fi
+grep -qF "no 'whiskerbench' metadata record: expected a whiskerbench dataset written by DatasetWriter (docs/dataset.md); a robot's bag replays with --rm3-bag or --topic-* (docs/dataset.md)" err.txt ||
+  { echo "no hint at --rm3-bag:"; cat err.txt; exit 1; }
 write_bag unsorted.mcap --hostile unsorted
 expect_failure "on /whiskers the stamp 48.200000000000003 s follows 48.25 s: expected header stamps strictly increasing" \
   unsorted unsorted.mcap

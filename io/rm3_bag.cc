@@ -77,50 +77,38 @@ void CheckIncreasing(const std::string& path, const std::string& topic, int64_t 
   }
 }
 
-// The poses of an Odometry or PoseStamped topic, in file order.
-std::vector<BagPose> ReadPoses(const McapReader& mcap, const std::string& topic) {
-  std::string_view type;
-  ChannelOf(mcap, topic, {ros::Odometry::kTypeName, ros::PoseStamped::kTypeName}, &type);
-  std::vector<BagPose> poses;
-  for (const McapMessage& m : mcap.ReadMessages(topic)) {
-    ros::Header header;
-    ros::Pose pose;
-    if (type == ros::Odometry::kTypeName) {
-      const auto odometry = Decode<ros::Odometry>(mcap.path(), topic, m);
-      header = odometry.header;
-      pose = odometry.pose.pose;
-    } else {
-      const auto stamped = Decode<ros::PoseStamped>(mcap.path(), topic, m);
-      header = stamped.header;
-      pose = stamped.pose;
-    }
-    const int64_t stamp_ns = StampNs(header.stamp);
-    if (!poses.empty()) CheckIncreasing(mcap.path(), topic, poses.back().stamp_ns, stamp_ns);
-    poses.push_back({stamp_ns, PoseOf(mcap.path(), topic + " at " + StampText(stamp_ns), pose)});
+// The pose of one Odometry or PoseStamped message (`type`), appended to `poses` in file order.
+void AddPose(const std::string& path, const std::string& topic, std::string_view type, const McapMessage& m,
+             std::vector<BagPose>* poses) {
+  ros::Header header;
+  ros::Pose pose;
+  if (type == ros::Odometry::kTypeName) {
+    const auto odometry = Decode<ros::Odometry>(path, topic, m);
+    header = odometry.header;
+    pose = odometry.pose.pose;
+  } else {
+    const auto stamped = Decode<ros::PoseStamped>(path, topic, m);
+    header = stamped.header;
+    pose = stamped.pose;
   }
-  if (poses.empty()) Fail(mcap.path(), "no message on " + topic, "at least one");
-  return poses;
+  const int64_t stamp_ns = StampNs(header.stamp);
+  if (!poses->empty()) CheckIncreasing(path, topic, poses->back().stamp_ns, stamp_ns);
+  poses->push_back({stamp_ns, PoseOf(path, topic + " at " + StampText(stamp_ns), pose)});
 }
 
-std::vector<BagImuSample> ReadImu(const McapReader& mcap, const std::string& topic) {
-  std::string_view type;
-  ChannelOf(mcap, topic, {ros::Imu::kTypeName}, &type);
-  std::vector<BagImuSample> samples;
-  for (const McapMessage& m : mcap.ReadMessages(topic)) {
-    const auto imu = Decode<ros::Imu>(mcap.path(), topic, m);
-    BagImuSample s;
-    s.stamp_ns = StampNs(imu.header.stamp);
-    s.gyro_radps = {imu.angular_velocity.x, imu.angular_velocity.y, imu.angular_velocity.z};
-    s.accel_mps2 = {imu.linear_acceleration.x, imu.linear_acceleration.y, imu.linear_acceleration.z};
-    if (!s.gyro_radps.allFinite() || !s.accel_mps2.allFinite()) {
-      Fail(mcap.path(), "angular velocity or acceleration on " + topic + " at " + StampText(s.stamp_ns),
-           "finite values");
-    }
-    if (!samples.empty()) CheckIncreasing(mcap.path(), topic, samples.back().stamp_ns, s.stamp_ns);
-    samples.push_back(s);
+// The sample of one Imu message, appended to `samples` in file order.
+void AddImu(const std::string& path, const std::string& topic, const McapMessage& m,
+            std::vector<BagImuSample>* samples) {
+  const auto imu = Decode<ros::Imu>(path, topic, m);
+  BagImuSample s;
+  s.stamp_ns = StampNs(imu.header.stamp);
+  s.gyro_radps = {imu.angular_velocity.x, imu.angular_velocity.y, imu.angular_velocity.z};
+  s.accel_mps2 = {imu.linear_acceleration.x, imu.linear_acceleration.y, imu.linear_acceleration.z};
+  if (!s.gyro_radps.allFinite() || !s.accel_mps2.allFinite()) {
+    Fail(path, "angular velocity or acceleration on " + topic + " at " + StampText(s.stamp_ns), "finite values");
   }
-  if (samples.empty()) Fail(mcap.path(), "no message on " + topic, "at least one");
-  return samples;
+  if (!samples->empty()) CheckIncreasing(path, topic, samples->back().stamp_ns, s.stamp_ns);
+  samples->push_back(s);
 }
 
 Rm3WhiskerScan ScanOf(const std::string& path, const std::string& topic, const ros::WhiskerArray& array) {
@@ -183,22 +171,28 @@ bool Rm3BagTopics::IsValid(std::string* why) const {
                  "the truth topic must be an absolute topic name or none, got '" + truth + "'", why);
 }
 
-bool IsForeignBag(const McapReader& mcap) {
-  for (const McapMetadata& m : mcap.metadata()) {
-    if (m.name == "whiskerbench") return false;
-  }
-  return true;
-}
-
 Rm3BagReader::Rm3BagReader(const std::string& path, const Rm3BagTopics& topics) : mcap_(path), topics_(topics) {
   std::string why;
   if (!topics.IsValid(&why)) throw std::invalid_argument("RM3 bag: " + why);
   if (mcap_.header().profile != "ros2") Fail(path, "MCAP profile is \"" + mcap_.header().profile + "\"", "\"ros2\"");
-  std::string_view type;
+  std::string_view type, odometry_type, truth_type;
   whiskers_channel_ = ChannelOf(mcap_, topics.whiskers, {ros::WhiskerArray::kTypeName}, &type);
-  odometry_ = ReadPoses(mcap_, topics.odometry);
-  imu_ = ReadImu(mcap_, topics.imu);
-  if (!topics.truth.empty()) truth_ = ReadPoses(mcap_, topics.truth);
+  const std::vector<std::string_view> pose_types = {ros::Odometry::kTypeName, ros::PoseStamped::kTypeName};
+  const uint16_t odometry_channel = ChannelOf(mcap_, topics.odometry, pose_types, &odometry_type);
+  const uint16_t imu_channel = ChannelOf(mcap_, topics.imu, {ros::Imu::kTypeName}, &type);
+  const bool has_truth = !topics.truth.empty();
+  const uint16_t truth_channel = has_truth ? ChannelOf(mcap_, topics.truth, pose_types, &truth_type) : 0;
+  mcap_.ForEachMessage([&](const McapMessage& m) {
+    if (m.channel_id == odometry_channel) AddPose(path, topics.odometry, odometry_type, m, &odometry_);
+    if (m.channel_id == imu_channel) AddImu(path, topics.imu, m, &imu_);
+    if (has_truth && m.channel_id == truth_channel) AddPose(path, topics.truth, truth_type, m, &truth_);
+  });
+  const auto require_messages = [&](bool empty, const std::string& topic) {
+    if (empty) Fail(path, "no message on " + topic, "at least one");
+  };
+  require_messages(odometry_.empty(), topics.odometry);
+  require_messages(imu_.empty(), topics.imu);
+  if (has_truth) require_messages(truth_.empty(), topics.truth);
 }
 
 uint64_t Rm3BagReader::ForEachScan(const std::function<void(const Rm3WhiskerScan&)>& on_scan) const {

@@ -59,15 +59,12 @@ struct Rm3WhiskerScan {
   std::array<std::array<int16_t, 3>, kNumWhiskers> reading_lsb{};  // of present entries without error
 };
 
-// True if the file holds no "whiskerbench" metadata record, i.e. it is not one of our datasets
-// and can only be replayed as a bag.
-bool IsForeignBag(const McapReader& mcap);
-
 class Rm3BagReader {
  public:
   // Opens and validates the container, and checks that each named topic exists once with its
-  // type (cdr, ros2msg); reads the odometry, IMU and truth messages (they are small) and checks
-  // them: finite, unit quaternions, stamps strictly increasing. Throws std::runtime_error.
+  // type (cdr, ros2msg); reads the odometry, IMU and truth messages (they are small) in one pass
+  // over the data and checks them: finite, unit quaternions, stamps strictly increasing. Throws
+  // std::runtime_error.
   Rm3BagReader(const std::string& path, const Rm3BagTopics& topics);
 
   const std::string& path() const { return mcap_.path(); }

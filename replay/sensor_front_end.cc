@@ -54,13 +54,11 @@ void SensorFrontEnd::Add(const SimFrame& recorded, const FrameCallback& on_frame
   const bool hall_dropped = !injector_.Apply(frame.stamp_ns, &frame.hall_lsb);
   dropped_frames_ += hall_dropped;
   if (rest_frames_.size() < static_cast<size_t>(zeroing_frames_)) {
-    rest_frames_.push_back(frame);
-    rest_frame_dropped_.push_back(hall_dropped);
-    rest_frame_unavailable_.push_back(unavailable);
+    rest_frames_.push_back({frame, hall_dropped, unavailable});
     if (rest_frames_.size() < static_cast<size_t>(zeroing_frames_)) return;
     ZeroUnits();
-    for (size_t i = 0; i < rest_frames_.size(); ++i) {
-      on_frame(rest_frames_[i], Input(rest_frames_[i], rest_frame_dropped_[i], rest_frame_unavailable_[i]));
+    for (const HeldFrame& held : rest_frames_) {
+      on_frame(held.frame, Input(held.frame, held.hall_dropped, held.unavailable));
     }
     return;
   }
@@ -68,20 +66,19 @@ void SensorFrontEnd::Add(const SimFrame& recorded, const FrameCallback& on_frame
 }
 
 void SensorFrontEnd::ZeroUnits() {
+  const bool any_frame_kept =
+      std::any_of(rest_frames_.begin(), rest_frames_.end(), [](const HeldFrame& held) { return !held.hall_dropped; });
   for (int w = 0; w < kNumWhiskers; ++w) {
     if (inverse_[static_cast<size_t>(w)] == nullptr) continue;
-    std::vector<std::array<int16_t, 3>> readings;
-    bool any_frame_kept = false;
-    for (size_t i = 0; i < rest_frames_.size(); ++i) {
-      if (rest_frame_dropped_[i]) continue;
-      any_frame_kept = true;
-      if (!rest_frame_unavailable_[i].test(static_cast<size_t>(w))) {
-        readings.push_back(rest_frames_[i].hall_lsb[static_cast<size_t>(w)]);
-      }
-    }
     if (!any_frame_kept) {
       throw std::runtime_error("every one of the " + std::to_string(rest_frames_.size()) +
                                " zeroing frames was dropped; nothing to zero the whiskers on");
+    }
+    std::vector<std::array<int16_t, 3>> readings;
+    for (const HeldFrame& held : rest_frames_) {
+      if (!held.hall_dropped && !held.unavailable.test(static_cast<size_t>(w))) {
+        readings.push_back(held.frame.hall_lsb[static_cast<size_t>(w)]);
+      }
     }
     if (readings.empty()) {
       inverse_[static_cast<size_t>(w)].reset();

@@ -84,9 +84,13 @@ class SensorFrontEnd {
   std::vector<SensorHealthMonitor> monitors_;
   SensorFaultInjector injector_;
 
-  std::vector<SimFrame> rest_frames_;  // held for zeroing
-  std::vector<bool> rest_frame_dropped_;
-  std::vector<UnitSet> rest_frame_unavailable_;
+  // A frame held for zeroing, with what Add was told and found of it.
+  struct HeldFrame {
+    SimFrame frame;
+    bool hall_dropped = false;
+    UnitSet unavailable;
+  };
+  std::vector<HeldFrame> rest_frames_;
   int64_t dropped_frames_ = 0;
   int64_t unavailable_readings_ = 0;
   std::vector<int> unzeroed_whiskers_;

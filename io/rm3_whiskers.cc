@@ -62,10 +62,11 @@ std::array<int16_t, 3> Rm3ReadingFromValues(const std::array<float, 3>& values, 
 
 std::array<int16_t, 3> Rm3UnfoldCartesian(const std::array<int16_t, 3>& reported_lsb,
                                          const std::array<int16_t, 3>& previous_lsb) {
-  double to_reported = 0, to_negated = 0;
+  int64_t to_reported = 0, to_negated = 0;  // squared distances in LSB^2, exact
   for (size_t a = 0; a < 3; ++a) {
-    to_reported += std::pow(double{reported_lsb[a]} - previous_lsb[a], 2);
-    to_negated += std::pow(-double{reported_lsb[a]} - previous_lsb[a], 2);
+    const int64_t reported = reported_lsb[a], previous = previous_lsb[a];
+    to_reported += (reported - previous) * (reported - previous);
+    to_negated += (reported + previous) * (reported + previous);
   }
   if (to_reported <= to_negated) return reported_lsb;
   return {static_cast<int16_t>(-reported_lsb[0]), static_cast<int16_t>(-reported_lsb[1]),

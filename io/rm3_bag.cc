@@ -18,8 +18,6 @@ namespace {
 
 std::string StampText(int64_t stamp_ns) { return internal::NumberText(static_cast<double>(stamp_ns) * 1e-9) + " s"; }
 
-int64_t StampNs(const ros::Time& t) { return int64_t{t.sec} * 1'000'000'000 + t.nanosec; }
-
 // The one channel on `topic` with a schema of one of `types`; returns its id and the type found.
 uint16_t ChannelOf(const McapReader& mcap, const std::string& topic, const std::vector<std::string_view>& types,
                    std::string_view* type) {
@@ -91,7 +89,7 @@ void AddPose(const std::string& path, const std::string& topic, std::string_view
     header = stamped.header;
     pose = stamped.pose;
   }
-  const int64_t stamp_ns = StampNs(header.stamp);
+  const int64_t stamp_ns = ros::NanosecondsFromTime(header.stamp);
   if (!poses->empty()) CheckIncreasing(path, topic, poses->back().stamp_ns, stamp_ns);
   poses->push_back({stamp_ns, PoseOf(path, topic + " at " + StampText(stamp_ns), pose)});
 }
@@ -101,7 +99,7 @@ void AddImu(const std::string& path, const std::string& topic, const McapMessage
             std::vector<BagImuSample>* samples) {
   const auto imu = Decode<ros::Imu>(path, topic, m);
   BagImuSample s;
-  s.stamp_ns = StampNs(imu.header.stamp);
+  s.stamp_ns = ros::NanosecondsFromTime(imu.header.stamp);
   s.gyro_radps = {imu.angular_velocity.x, imu.angular_velocity.y, imu.angular_velocity.z};
   s.accel_mps2 = {imu.linear_acceleration.x, imu.linear_acceleration.y, imu.linear_acceleration.z};
   if (!s.gyro_radps.allFinite() || !s.accel_mps2.allFinite()) {
@@ -113,7 +111,7 @@ void AddImu(const std::string& path, const std::string& topic, const McapMessage
 
 Rm3WhiskerScan ScanOf(const std::string& path, const std::string& topic, const ros::WhiskerArray& array) {
   Rm3WhiskerScan scan;
-  scan.stamp_ns = StampNs(array.header.stamp);
+  scan.stamp_ns = ros::NanosecondsFromTime(array.header.stamp);
   const std::string where = topic + " at " + StampText(scan.stamp_ns);
   if (array.representation == "Spherical") {
     scan.representation = Rm3Representation::kSpherical;

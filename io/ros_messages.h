@@ -32,6 +32,8 @@ struct Time {
 // Splits nanoseconds into sec + nanosec (0 <= nanosec < 1e9). Throws if the
 // seconds do not fit the int32 field.
 Time TimeFromNanoseconds(int64_t stamp_ns);
+// The inverse: sec * 1e9 + nanosec.
+inline int64_t NanosecondsFromTime(const Time& t) { return int64_t{t.sec} * 1'000'000'000 + t.nanosec; }
 
 struct Header {
   static constexpr std::string_view kTypeName = "std_msgs/msg/Header";

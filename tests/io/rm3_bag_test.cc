@@ -83,7 +83,7 @@ struct SmallBag {
       }
     }
     for (const ros::WhiskerArray& a : arrays) {
-      const int64_t t = int64_t{a.header.stamp.sec} * 1'000'000'000 + a.header.stamp.nanosec;
+      const int64_t t = ros::NanosecondsFromTime(a.header.stamp);
       mcap.Write(whiskers, sequence++, static_cast<uint64_t>(t), static_cast<uint64_t>(t), ros::SerializeMessage(a));
     }
     mcap.Finish();

@@ -11,10 +11,12 @@
 #include "study/calibration_study.h"
 #include "study/dataset_cache.h"
 #include "study/estimator_names.h"
+#include "study/heldout_study.h"
 #include "study/regression_gate.h"
 #include "study/run_summary.h"
 #include "study/study_plan.h"
 #include "study/seed_list.h"
+#include "study/seed_roles.h"
 #include "study/study_runner.h"
 #include "study/study_shard.h"
 
@@ -32,6 +34,8 @@ struct StudyArgs {
   std::string estimators;            // estimator_names.h
   bool resimulate = false;
   bool quiet = false;
+  bool seed_given = false;        // else the calibration study keeps its development seed
+  bool track_seed_given = false;  // else the held-out test draws kHeldoutTrackSeed
 };
 
 // The study's recordings under <output_dir>/datasets, simulated where missing or stale.
@@ -49,7 +53,7 @@ std::map<DatasetKey, std::string> RecordDatasets(const std::vector<DatasetKey>& 
 void RunCalibrationStudyCommand(StudyArgs& args) {
   const StudyOptions& given = args.options;
   CalibrationStudyOptions options;
-  options.seed = given.seed;
+  if (args.seed_given) options.seed = given.seed;
   if (given.configurations.size() > 1) throw std::invalid_argument("the calibration study runs one configuration");
   if (!args.seeds.empty() || !args.shard.empty()) {
     throw std::invalid_argument("the calibration study runs one seed (--seed) in one process: no --seeds or --shard");
@@ -116,29 +120,44 @@ void GateOnBaseline(const RegressionReport& report) {
                            report.options.baseline_path + "' (report.md: \"Regressions against the baseline\")");
 }
 
-void RunStudyCommand(StudyArgs& args) {
-  if (args.phase == "calibration") {
-    RunCalibrationStudyCommand(args);
-    return;
-  }
-  StudyOptions& options = args.options;
-  options.phase = ParseStudyPhase(args.phase);
+// The command's options with the text arguments parsed (the phase is set by the caller).
+StudyOptions ParsedOptions(const StudyArgs& args) {
+  StudyOptions options = args.options;
   if (!args.estimator_parameters.empty()) {
     options.replay.estimator_parameters = ReadJsonObjectArgument(args.estimator_parameters, "--slam-params");
   }
   if (!args.seeds.empty()) options.seeds = ParseSeedList(args.seeds);
   if (!args.estimators.empty()) options.estimators = ParseEstimatorList(args.estimators);
   if (!args.shard.empty()) options.shard = ParseStudyShard(args.shard);
-  const StudyPlan plan = PlanStudy(options);  // a bad grid fails before any simulation
-  // And so does a bad baseline (RunStudy reads it again before its replays).
-  if (options.regression_gate.enabled()) ReadBaselineRuns(options.regression_gate.baseline_path);
+  return options;
+}
+
+void PrintStudyTable(const StudyPlan& plan, const StudyResult& study) {
+  std::printf("%-8s %-14s %-10s %12s %12s %9s %8s %19s\n", "track", "faults", "estimator", "odom_rmse_m",
+              "est_rmse_m", "diff_pct", "better", "loops acc/rej/false");
+  for (const std::string& track : plan.tracks) {
+    for (const FaultCase& fault_case : plan.fault_cases) {
+      for (const std::string& estimator : plan.estimators) {
+        const RunSummary r = SummariseRuns(study.runs, track, estimator, fault_case.name);
+        std::printf("%-8s %-14s %-10s %12.3f %12.3f %9.1f %5d/%-2d %9d/%d/%d\n", track.c_str(), fault_case.name.c_str(),
+                    estimator.c_str(), r.mean_odom_rmse_m, r.mean_est_rmse_m, r.mean_difference_pct,
+                    r.better_than_odometry, r.runs, r.accepted, r.rejected, r.false_accepted);
+      }
+    }
+  }
+  std::printf("(means over %zu configuration(s) x %zu seed(s) (%s), final loop of %d)\n", plan.configurations.size(),
+              plan.seeds.size(), SeedRolesOf(plan.seeds).c_str(), plan.loops);
+}
+
+// Records the plan's datasets, replays its cells (or its shard's) and prints
+// what it found; the caller gates on the baseline.
+StudyResult RunPlannedStudy(const StudyOptions& options, const StudyPlan& plan, const StudyArgs& args) {
   const auto start = std::chrono::steady_clock::now();
   const std::map<DatasetKey, std::string> datasets =
       RecordDatasets(ShardDatasets(plan, options.shard), options.output_dir, options.jobs, args);
-
   int reused = 0;
-  ProgressLine progress("replays");
-  const StudyResult study = RunStudy(options, plan, datasets, [&](int done, int total, int cached) {
+  ProgressLine progress(StudyPhaseName(plan.phase) + " replays");
+  StudyResult study = RunStudy(options, plan, datasets, [&](int done, int total, int cached) {
     reused = cached;
     if (args.quiet) return;
     progress.Update(static_cast<double>(done) / total, std::to_string(done) + " of " + std::to_string(total) + ", " +
@@ -152,27 +171,44 @@ void RunStudyCommand(StudyArgs& args) {
                 options.shard.count, study.runs.size(), reused);
     std::printf("manifest     %s/%s\n", phase_dir.c_str(), ShardManifestPath(options.shard).c_str());
     std::printf("then         whiskerbench merge OUT %s (with every shard's folder)\n", options.output_dir.c_str());
-    std::printf("wall time    %.1f s with %d job(s)\n", wall_s, options.jobs);
+  } else {
+    PrintStudyTable(plan, study);
+    std::printf("report       %s/report.md\nresults      %s/study.json\n", phase_dir.c_str(), phase_dir.c_str());
+    std::printf("replays      %zu, %d reused from an earlier run of this build\n", study.runs.size(), reused);
+  }
+  std::printf("wall time    %.1f s with %d job(s)\n", wall_s, options.jobs);
+  return study;
+}
+
+// `--phase heldout`: phase 1 and the final test on test seeds (study/heldout_study.h).
+void RunHeldoutCommand(const StudyArgs& args) {
+  StudyOptions given = ParsedOptions(args);
+  if (!args.track_seed_given) given.track_seed = kHeldoutTrackSeed;
+  const std::vector<StudyOptions> studies = HeldoutStudies(given);
+  std::vector<HeldoutStage> stages;  // every grid is checked before any simulation
+  for (const StudyOptions& options : studies) stages.push_back({PlanStudy(options), {}});
+  for (size_t i = 0; i < stages.size(); ++i) {
+    stages[i].result = RunPlannedStudy(studies[i], stages[i].plan, args);
+  }
+  WriteHeldoutSummary(given, stages);
+  std::printf("summary      %s/heldout/summary.md\n", given.output_dir.c_str());
+}
+
+void RunStudyCommand(StudyArgs& args) {
+  if (args.phase == "calibration") {
+    RunCalibrationStudyCommand(args);
     return;
   }
-
-  std::printf("%-8s %-14s %-10s %12s %12s %9s %8s %19s\n", "track", "faults", "estimator", "odom_rmse_m",
-              "est_rmse_m", "diff_pct", "better", "loops acc/rej/false");
-  for (const std::string& track : plan.tracks) {
-    for (const FaultCase& fault_case : plan.fault_cases) {
-      for (const std::string& estimator : plan.estimators) {
-        const RunSummary r = SummariseRuns(study.runs, track, estimator, fault_case.name);
-        std::printf("%-8s %-14s %-10s %12.3f %12.3f %9.1f %5d/%-2d %9d/%d/%d\n", track.c_str(), fault_case.name.c_str(),
-                    estimator.c_str(), r.mean_odom_rmse_m, r.mean_est_rmse_m, r.mean_difference_pct,
-                    r.better_than_odometry, r.runs, r.accepted, r.rejected, r.false_accepted);
-      }
-    }
+  if (args.phase == "heldout") {
+    RunHeldoutCommand(args);
+    return;
   }
-  std::printf("(means over %zu configuration(s) x %zu seed(s), final loop of %d)\n", plan.configurations.size(),
-              plan.seeds.size(), plan.loops);
-  std::printf("report       %s/report.md\nresults      %s/study.json\n", phase_dir.c_str(), phase_dir.c_str());
-  std::printf("replays      %zu, %d reused from an earlier run of this build\n", study.runs.size(), reused);
-  std::printf("wall time    %.1f s with %d job(s)\n", wall_s, options.jobs);
+  StudyOptions options = ParsedOptions(args);
+  options.phase = ParseStudyPhase(args.phase);
+  const StudyPlan plan = PlanStudy(options);  // a bad grid fails before any simulation
+  // And so does a bad baseline (RunStudy reads it again before its replays).
+  if (options.regression_gate.enabled()) ReadBaselineRuns(options.regression_gate.baseline_path);
+  const StudyResult study = RunPlannedStudy(options, plan, args);
   if (study.regressions) GateOnBaseline(*study.regressions);
 }
 
@@ -185,10 +221,16 @@ void AddStudyCommand(CLI::App& app) {
   cmd->add_option("--phase", args->phase,
                   "1: 16 configurations x 4 tracks x 3 loops; 2: the best 4 x 5 seeds; final: the best x 5 loops; "
                   "faults: S2 with 0, 4, 8, 16 faulty whiskers, a lost array and 8 faulty masts; calibration: place "
-                  "recognition calibrated at 8 places and used to gate SLAM's loop closures (docs/place_recognition.md)")
-      ->check(CLI::IsMember({"1", "2", "final", "faults", "calibration"}))
+                  "recognition calibrated at 8 places and used to gate SLAM's loop closures (docs/place_recognition.md); "
+                  "heldout: phase 1 and the final test (S2) on test seeds 100-109 and a new random track, summarised "
+                  "in heldout/summary.md")
+      ->check(CLI::IsMember({"1", "2", "final", "faults", "calibration", "heldout"}))
       ->capture_default_str();
-  cmd->add_option("--seed", args->options.seed, "Dataset seed (phase 2 uses S, S+1, ...)")->capture_default_str();
+  CLI::Option* seed =
+      cmd->add_option("--seed", args->options.seed,
+                      "Dataset seed (phase 2 uses S, S+1, ...; heldout S..S+9); test seeds are 100 and above, "
+                      "development seeds 1-3 (the calibration study's default: 1)")
+          ->capture_default_str();
   cmd->add_option("--tracks", args->options.tracks, "Tracks (default: line, u_shape, circle, eight; final adds random)")
       ->delimiter(',');
   cmd->add_option("--configs", args->options.configurations,
@@ -225,9 +267,11 @@ void AddStudyCommand(CLI::App& app) {
                 "No snapshots or charts (they need OSMesa)");
   cmd->add_flag("--rerun", [args](int64_t) { args->options.reuse_results = false; },
                 "Replay every cell again instead of reusing complete results of this build");
-  cmd->add_option("--track-seed", args->options.track_seed,
-                  "Layout of the random track (final test): 0 is the development layout; test another with e.g. 101")
-      ->capture_default_str();
+  CLI::Option* track_seed =
+      cmd->add_option("--track-seed", args->options.track_seed,
+                      "Layout of the random track (final test): 0 is the development layout; test another with e.g. "
+                      "101 (the heldout phase's default)")
+          ->capture_default_str();
   cmd->add_flag("--per-axis-hinge", args->options.per_axis_hinge,
                 "Record the datasets with Bullet's per-axis mast hinge springs (simulate --per-axis-hinge; "
                 "not the calibration spins), in files of their own");
@@ -242,7 +286,11 @@ void AddStudyCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--resimulate", args->resimulate, "Simulate every dataset again instead of reusing recordings");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress output");
-  cmd->callback([args] { RunStudyCommand(*args); });
+  cmd->callback([args, seed, track_seed] {
+    args->seed_given = seed->count() > 0;
+    args->track_seed_given = track_seed->count() > 0;
+    RunStudyCommand(*args);
+  });
 }
 
 }  // namespace wb

@@ -11,6 +11,7 @@ add_library(wb_study
   cell_cache.cc
   dataset_cache.cc
   dataset_key.cc
+  heldout_study.cc
   estimator_names.cc
   decoded_recordings.cc
   place_calibration.cc
@@ -20,6 +21,7 @@ add_library(wb_study
   report_format.cc
   run_summary.cc
   seed_list.cc
+  seed_roles.cc
   seed_statistics.cc
   study_options.cc
   study_pictures.cc

@@ -25,6 +25,7 @@
 #include "replay/replay_run.h"
 #include "study/dataset_key.h"
 #include "study/place_calibration.h"
+#include "study/seed_roles.h"
 
 namespace wb {
 
@@ -33,7 +34,9 @@ namespace wb {
 inline constexpr double kCalibratedRmseTolerance = 0.05;
 
 struct CalibrationStudyOptions {
-  uint64_t seed = 1;  // of every recording, as the other studies' first seed
+  // Of every recording: a development seed, since the study compares hand-picked
+  // thresholds with the calibrated one, which is tuning (seed_roles.h).
+  uint64_t seed = kFirstDevelopmentSeed;
   std::string configuration = "S2";  // the final test's configuration (thesis Table 4)
   std::vector<std::string> places;   // empty: all eight
   // Experiment 2's tracks (above): the gated loop closures are theirs.

@@ -15,7 +15,7 @@ RunSummary SummariseRuns(const std::vector<StudyRunRecord>& runs, const std::str
   RunSummary r;
   std::vector<double> odom, est, diff;
   for (const StudyRunRecord& run : runs) {
-    if (run.track != track || run.estimator != estimator || (faults && run.faults != *faults)) continue;
+    if ((!track.empty() && run.track != track) || run.estimator != estimator || (faults && run.faults != *faults)) continue;
     odom.push_back(run.odom_rmse_m);
     est.push_back(run.est_rmse_m);
     diff.push_back(run.difference_pct);

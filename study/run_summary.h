@@ -14,7 +14,7 @@ namespace wb {
 // Mean of the values; 0 for none.
 double Mean(const std::vector<double>& values);
 
-// Over the runs of one track and estimator (and fault case, when given):
+// Over the runs of one track (every track for "") and estimator (and fault case, when given):
 // final-loop RMSE of odometry and estimate, difference, how many runs beat
 // odometry, and their loop closures.
 struct RunSummary {

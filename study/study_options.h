@@ -9,6 +9,7 @@
 
 #include "replay/replay_run.h"
 #include "study/regression_gate.h"
+#include "study/seed_roles.h"
 #include "study/study_shard.h"
 
 namespace wb {
@@ -22,7 +23,9 @@ std::string StudyPhaseName(StudyPhase phase);
 
 struct StudyOptions {
   StudyPhase phase = StudyPhase::kPhase1;  // the thesis's first phase (section 3.4)
-  uint64_t seed = 1;  // dataset seed of the first (phase 2: S, S+1, ...) where `seeds` is empty
+  // Dataset seed of the first (phase 2: S, S+1, ...) where `seeds` is empty: a
+  // test seed, since a study reports; development work passes 1-3 (seed_roles.h).
+  uint64_t seed = kFirstTestSeed;
   // The dataset seeds (seed_list.h parses "100-119"); empty: the phase's
   // default, 5 from `seed` in phase 2 (thesis 3.4), else `seed` alone.
   std::vector<uint64_t> seeds;

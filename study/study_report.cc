@@ -9,6 +9,7 @@
 #include "study/ranking.h"
 #include "study/report_format.h"
 #include "study/run_summary.h"
+#include "study/seed_roles.h"
 #include "study/study_pictures.h"
 #include "study/thesis_reference.h"
 #include "whiskerbench/version.h"
@@ -236,6 +237,18 @@ void FaultTable(std::ostringstream& md, const StudyPlan& plan, const std::vector
   }
 }
 
+// What a reader must know about the seeds' role before reading any figure (seed_roles.h).
+std::string SeedRoleNote(const std::vector<uint64_t>& seeds) {
+  const std::string roles = SeedRolesOf(seeds);
+  if (roles == "test") return ": no parameter was chosen on them";
+  if (roles.find("development") != std::string::npos) {
+    return ": parameters were chosen on development seeds " + std::to_string(kFirstDevelopmentSeed) + "-" +
+           std::to_string(kLastDevelopmentSeed) + ", so these are development figures; test seeds are " +
+           std::to_string(kFirstTestSeed) + " and above";
+  }
+  return "";
+}
+
 // The grid, the datasets and every estimator on every track: what every phase's report opens with.
 void ReportHead(std::ostringstream& md, const StudyPlan& plan, const StudyResult& result) {
   md << "# whiskerbench study: " << StudyPhaseName(plan.phase) << "\n\n";
@@ -246,6 +259,7 @@ void ReportHead(std::ostringstream& md, const StudyPlan& plan, const StudyResult
      << plan.configurations_source << ")\n- Estimators: " << JoinNames(plan.estimators)
      << "; configurations are ranked by **" << plan.ranking_estimator << "**\n- Seeds:";
   for (uint64_t s : plan.seeds) md << " " << s;
+  md << " (" << SeedRolesOf(plan.seeds) << ")" << SeedRoleNote(plan.seeds);
   md << "\n\nDifference = (odometry RMSE - estimate RMSE) / odometry RMSE at the end of the final loop (thesis "
         "section 4.1.1); positive is better than odometry. Thesis figures are its published ones "
         "[thesis], for comparison only: its datasets are not ours.\n\n";

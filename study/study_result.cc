@@ -1,6 +1,6 @@
 #include "study/study_result.h"
 
-
+#include "study/seed_roles.h"
 #include "whiskerbench/version.h"
 
 namespace wb {
@@ -11,6 +11,7 @@ nlohmann::json StudyJson(const StudyOptions& options, const StudyPlan& plan, con
   study["phase"] = StudyPhaseName(plan.phase);
   study["loops"] = plan.loops;
   study["seeds"] = plan.seeds;
+  study["seed_roles"] = SeedRolesOf(plan.seeds);
   study["tracks"] = plan.tracks;
   study["configurations"] = plan.configurations;
   study["configurations_source"] = plan.configurations_source;

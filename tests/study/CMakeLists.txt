@@ -12,6 +12,8 @@ wb_add_test_program(study_tests
     report_format_test.cc
     run_summary_test.cc
     seed_list_test.cc
+    seed_roles_test.cc
+    heldout_study_test.cc
     seed_statistics_test.cc
     study_options_test.cc
     study_plan_test.cc

@@ -42,6 +42,13 @@ TEST(StudyRunSummary, AFaultCaseKeepsOnlyItsRuns) {
   EXPECT_NEAR(r.mean_difference_pct, (50.0 - 50.0) / 2.0, 1e-9);
 }
 
+TEST(StudyRunSummary, AnEmptyTrackSummarisesEveryTrack) {
+  const RunSummary r = SummariseRuns(kRuns, "", "core", std::string("none"));
+  EXPECT_EQ(r.runs, 3);
+  EXPECT_DOUBLE_EQ(r.mean_est_rmse_m, (0.1 + 0.3 + 0.1) / 3.0);
+  EXPECT_EQ(r.accepted, 12);
+}
+
 TEST(StudyRunSummary, NoRunsMeanZero) {
   const RunSummary r = SummariseRuns(kRuns, "eight", "core");
   EXPECT_EQ(r.runs, 0);

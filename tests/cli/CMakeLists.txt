@@ -111,12 +111,15 @@ add_test(NAME cli.study_rejects_seeds_that_are_not_a_range_or_list
 add_test(NAME cli.calibration_study_rejects_seed_lists_and_shards
          COMMAND ${expect_failure} "the calibration study runs one seed (--seed) in one process: no --seeds or --shard"
                  $<TARGET_FILE:whiskerbench> study --phase calibration --seeds 1-3 -o ${CMAKE_CURRENT_BINARY_DIR}/never)
+add_test(NAME cli.heldout_study_rejects_development_seeds
+         COMMAND ${expect_failure} "study --phase heldout: runs test seeds (100 and above), got 1 (development seeds 1-3 are for choosing parameters)"
+                 $<TARGET_FILE:whiskerbench> study --phase heldout --seeds 1-3 -o ${CMAKE_CURRENT_BINARY_DIR}/never)
 add_test(NAME cli.merge_rejects_a_folder_without_shards
          COMMAND ${expect_failure} "holds no shard of a study"
                  $<TARGET_FILE:whiskerbench> merge ${CMAKE_CURRENT_BINARY_DIR}/never ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(cli.study_rejects_a_shard_that_is_not_k_of_n cli.study_rejects_seeds_that_are_not_a_range_or_list
                      cli.merge_rejects_a_folder_without_shards cli.calibration_study_rejects_seed_lists_and_shards
-                     PROPERTIES LABELS unit)
+                     cli.heldout_study_rejects_development_seeds PROPERTIES LABELS unit)
 add_test(NAME cli.study_rejects_an_unknown_track
          COMMAND ${expect_failure} "unknown study track 'zigzag'" $<TARGET_FILE:whiskerbench> study --tracks zigzag -o ${CMAKE_CURRENT_BINARY_DIR}/never)
 set_tests_properties(cli.study_rejects_an_unknown_track PROPERTIES LABELS unit)

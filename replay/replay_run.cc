@@ -155,6 +155,7 @@ EstimatorSession SessionOf(const FrameSource& source, const ReplayOptions& optio
 void ScoreRun(const FrameSource& source, const Estimator& estimator, const FrameSpool& frame_poses,
               int64_t last_stamp_ns, RunResult& run) {
   run.loop_closures = ScoreLoopClosures(estimator.AcceptedLoopClosures(), estimator.RejectedLoopClosures(), frame_poses);
+  run.revisit_merges = ScoreLoopClosures(estimator.RevisitMerges(), 0, frame_poses);
   run.per_loop = ScoreLoops(frame_poses, source.LoopEnds(StampSeconds(last_stamp_ns)));
   run.tip_error = TipErrorStatistics(source.tip_errors_m());
   run.ape = ScoreApe(frame_poses);

@@ -131,6 +131,8 @@ nlohmann::json ToJson(const RunResult& result) {
   j["rpe"] = {{"odometry", ToJson(result.rpe.odometry)},
               {"estimate", ToJson(result.rpe.estimate)}};
   j["loop_closures"] = LoopClosuresJson(result.loop_closures);
+  j["revisit_merges"] = LoopClosuresJson(result.revisit_merges);
+  j["revisit_merges"].erase("rejected");  // a merge is decided, not a candidate that can be rejected
   j["estimator_statistics"] = result.estimator_statistics;
   j["sensor_faults"] = SensorFaultsJson(result.sensor_faults);
   j["tip_error"] = ToJson(result.tip_error);

@@ -129,6 +129,8 @@ struct RunResult {
   ApeScores ape;
   RpeScores rpe;
   LoopClosureScores loop_closures;
+  // The estimator's merged revisits scored the same way (none rejected).
+  LoopClosureScores revisit_merges;
   nlohmann::json estimator_statistics;  // Estimator::Statistics()
   SensorFaultReport sensor_faults;
   ErrorStatistics tip_error;  // inverse-model tips against the true tips, enabled whiskers in contact

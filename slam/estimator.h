@@ -87,6 +87,10 @@ class Estimator {
   // rejected; the replay scores the accepted ones against ground truth.
   virtual std::vector<LoopClosure> AcceptedLoopClosures() const { return {}; }
   virtual int RejectedLoopClosures() const { return 0; }
+  // Revisits merged into an earlier pass (core's reduced pose graph): each the
+  // merged frame's pose in its host's frame as the estimator fixed it, a claim
+  // the replay scores against ground truth like a loop closure.
+  virtual std::vector<LoopClosure> RevisitMerges() const { return {}; }
   // Every parameter in effect (defaults and overrides), for the result's provenance.
   virtual nlohmann::json Parameters() const { return nlohmann::json::object(); }
   // Counts the estimator keeps of its own decisions, by name (core: loop

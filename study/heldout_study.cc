@@ -42,7 +42,10 @@ nlohmann::json RowJson(const HeldoutStage& stage, const std::string& track, cons
                         {"mean_est_rmse_m", runs.mean_est_rmse_m},
                         {"closures_accepted", runs.accepted},
                         {"closures_false", runs.false_accepted},
-                        {"closures_beyond_strict", runs.beyond_strict}};
+                        {"closures_beyond_strict", runs.beyond_strict},
+                        {"revisits_merged", runs.merges},
+                        {"merges_false", runs.merges_false},
+                        {"merges_beyond_strict", runs.merges_beyond_strict}};
   if (const SeedStatistics* s = GroupOf(stage.result, track, estimator)) row["over_seeds"] = ToJson(*s);
   return row;
 }
@@ -60,7 +63,7 @@ void StageTable(std::ostringstream& md, const HeldoutStage& stage) {
      << " loops, " << plan.seeds.size() << " seeds (" << StudyPhaseName(plan.phase) << "/report.md)\n\n"
      << "| track | estimator | mean odometry RMSE [m] | mean estimate RMSE [m] | difference, mean [%] | 95 % "
         "interval [%] | worst seed [%] | (cell, seed) pairs better than odometry | loop closures accepted / false / "
-        "beyond 5 cm or 1° |\n|---|---|---|---|---|---|---|---|---|\n";
+        "beyond 5 cm or 1° | revisits merged / false / beyond 5 cm or 1° |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const std::string& track : TracksAndAll(plan)) {
     for (const std::string& e : plan.estimators) {
       if (e == "odometry") continue;
@@ -72,7 +75,8 @@ void StageTable(std::ostringstream& md, const HeldoutStage& stage) {
          << " | " << Fixed(r.mean_est_rmse_m, 3) << " | " << Pct(d.mean) << " | " << Pct(d.ci95_low) << " to "
          << Pct(d.ci95_high) << " | " << Pct(s->worst_difference_pct) << " (seed " << s->worst_seed << ") | "
          << s->runs_better_than_odometry << " of " << s->runs << " | " << r.accepted << " / " << r.false_accepted
-         << " / " << r.beyond_strict << " |\n";
+         << " / " << r.beyond_strict << " | " << r.merges << " / " << r.merges_false << " / " << r.merges_beyond_strict
+         << " |\n";
     }
   }
 }

@@ -28,6 +28,11 @@ RunSummary SummariseRuns(const std::vector<StudyRunRecord>& runs, const std::str
     // fmax ignores the NaN of a run without closures.
     r.max_closure_error_m = std::fmax(r.max_closure_error_m, run.closure_errors.max_m);
     r.max_closure_error_deg = std::fmax(r.max_closure_error_deg, run.closure_errors.max_deg);
+    r.merges += run.merges;
+    r.merges_false += run.merges_false;
+    r.merges_beyond_strict += run.merges_beyond_strict;
+    r.max_merge_error_m = std::fmax(r.max_merge_error_m, run.merge_errors.max_m);
+    r.max_merge_error_deg = std::fmax(r.max_merge_error_deg, run.merge_errors.max_deg);
   }
   r.mean_odom_rmse_m = Mean(odom);
   r.mean_est_rmse_m = Mean(est);

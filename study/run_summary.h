@@ -28,6 +28,9 @@ struct RunSummary {
   // The largest error of an accepted closure over the runs; NaN without one.
   double max_closure_error_m = std::nan("");
   double max_closure_error_deg = std::nan("");
+  int merges = 0, merges_false = 0, merges_beyond_strict = 0;  // revisits merged, checked like closures
+  double max_merge_error_m = std::nan("");
+  double max_merge_error_deg = std::nan("");
 };
 RunSummary SummariseRuns(const std::vector<StudyRunRecord>& runs, const std::string& track,
                          const std::string& estimator, const std::optional<std::string>& faults = std::nullopt);

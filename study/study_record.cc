@@ -73,6 +73,10 @@ StudyRunRecord StudyRunRecordOfResult(const StudyCell& cell, int loops, const nl
   r.closures_false = result["loop_closures"]["false"].get<int>();
   r.closures_beyond_strict = result["loop_closures"]["beyond_strict"].get<int>();
   r.closure_errors = ClosureErrorsOfResult(result["loop_closures"]["error"]);
+  r.merges = result["revisit_merges"]["accepted"].get<int>();
+  r.merges_false = result["revisit_merges"]["false"].get<int>();
+  r.merges_beyond_strict = result["revisit_merges"]["beyond_strict"].get<int>();
+  r.merge_errors = ClosureErrorsOfResult(result["revisit_merges"]["error"]);
   r.tip_error_median_m = Number(result["tip_error"]["median_m"]);
   r.map_points = result["map_points"].get<size_t>();
   r.dataset_sha256 = result["dataset"]["sha256"].get<std::string>();
@@ -103,6 +107,11 @@ nlohmann::json ToJson(const StudyRunRecord& run) {
             {"false", run.closures_false},
             {"beyond_strict", run.closures_beyond_strict},
             {"error", ToJson(run.closure_errors)}}},
+          {"revisit_merges",
+           {{"merged", run.merges},
+            {"false", run.merges_false},
+            {"beyond_strict", run.merges_beyond_strict},
+            {"error", ToJson(run.merge_errors)}}},
           {"tip_error_median_m", run.tip_error_median_m},
           {"map_points", run.map_points},
           {"dataset_sha256", run.dataset_sha256},

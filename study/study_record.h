@@ -48,6 +48,11 @@ struct StudyRunRecord {
   int closures_false = 0;  // accepted, but beyond the replay's tolerance of the truth
   int closures_beyond_strict = 0;  // accepted, and off by more than 5 cm or 1 deg (run_scoring.h)
   ClosureErrorDistribution closure_errors;  // of the accepted ones against ground truth
+  // Revisits merged into an earlier pass, checked against ground truth like the closures.
+  int merges = 0;
+  int merges_false = 0;
+  int merges_beyond_strict = 0;
+  ClosureErrorDistribution merge_errors;
   double tip_error_median_m = 0.0;  // NaN (null in JSON) where no tip was in contact
   size_t map_points = 0;
   std::string dataset_sha256;

@@ -88,6 +88,11 @@ void SideWhiskerTable(std::ostringstream& md, const StudyPlan& plan, const std::
   }
 }
 
+// "cm / deg" of the largest error of closures or merges; "none" without one.
+std::string LargestError(double error_m, double error_deg) {
+  return std::isnan(error_m) ? std::string("none") : Fixed(100.0 * error_m, 1) + " / " + Fixed(error_deg, 2);
+}
+
 // Every estimator on every track: mean final-loop RMSE over configurations and
 // seeds, and in how many cells it beats odometry.
 // In the fault study, of the healthy case only (the fault table has the others).
@@ -96,16 +101,16 @@ void EstimatorTable(std::ostringstream& md, const StudyPlan& plan, const std::ve
       plan.phase == StudyPhase::kFaults ? std::optional<std::string>("none") : std::nullopt;
   md << "| track | estimator | mean odometry RMSE [m] | mean estimate RMSE [m] | mean difference [%] | cells better "
         "than odometry | loop closures accepted / rejected / false | accepted more than 5 cm or 1° off | largest "
-        "closure error [cm / °] |\n|---|---|---|---|---|---|---|---|---|\n";
+        "closure error [cm / °] | revisits merged / false / more than 5 cm or 1° off | largest merge error [cm / °] "
+        "|\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const std::string& t : plan.tracks) {
     for (const std::string& e : plan.estimators) {
       const RunSummary r = SummariseRuns(runs, t, e, faults);
       md << "| " << t << " | " << e << " | " << Fixed(r.mean_odom_rmse_m, 3) << " | " << Fixed(r.mean_est_rmse_m, 3)
          << " | " << Pct(r.mean_difference_pct) << " | " << r.better_than_odometry << " of " << r.runs << " | "
          << r.accepted << " / " << r.rejected << " / " << r.false_accepted << " | " << r.beyond_strict << " | "
-         << (std::isnan(r.max_closure_error_m) ? std::string("none")
-                                               : Fixed(100.0 * r.max_closure_error_m, 1) + " / " +
-                                                     Fixed(r.max_closure_error_deg, 2))
+         << LargestError(r.max_closure_error_m, r.max_closure_error_deg) << " | " << r.merges << " / " << r.merges_false
+         << " / " << r.merges_beyond_strict << " | " << LargestError(r.max_merge_error_m, r.max_merge_error_deg)
          << " |\n";
     }
   }

@@ -107,6 +107,7 @@ class CoreEstimator : public Estimator {
 
   std::vector<LoopClosure> AcceptedLoopClosures() const override { return accepted_; }
   int RejectedLoopClosures() const override { return rejected_; }
+  std::vector<LoopClosure> RevisitMerges() const override { return merges_; }
   nlohmann::json Parameters() const override { return FieldsToJson(options_); }
   nlohmann::json Statistics() const override {
     return {{"loop_candidates_rejected", rejected_},
@@ -242,6 +243,9 @@ class CoreEstimator : public Estimator {
         keyframer_.travel_m(), last_anchor_id_, core::LoopCovariance(options_.pose_graph),
         [this](const Node& node, const DecidedNode& decided) {
           heading_drift_.AddDecided(node, decided);
+          if (decided.host_id != node.id) {
+            merges_.push_back(LoopClosureBetween(g_.IndexOf(decided.host_id), g_.IndexOf(node.id), decided.T_host_node));
+          }
           decided_.Append(decided);
         },
         &g_, &scans_);
@@ -265,6 +269,7 @@ class CoreEstimator : public Estimator {
   int64_t next_id_ = 0;
   int64_t last_anchor_id_ = -1;  // the latest node an accepted loop closure ends at
   std::vector<LoopClosure> accepted_;
+  std::vector<LoopClosure> merges_;  // nodes merged into an earlier pass's, as RevisitMerges
   int rejected_ = 0;
   int place_rejected_ = 0;  // of rejected_, by place recognition
   int scans_tried_ = 0;     // scans tested for loop closures so far

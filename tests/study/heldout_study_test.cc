@@ -72,6 +72,8 @@ StudyRunRecord Run(const std::string& track, uint64_t seed, const std::string& e
   r.difference_pct = 100.0 * (0.4 - est_m) / 0.4;
   r.closures_accepted = 3;
   r.closures_beyond_strict = strict;
+  r.merges = 2;
+  r.merges_beyond_strict = 1;
   return r;
 }
 
@@ -96,7 +98,7 @@ TEST(HeldoutSummary, GivesEachTrackTheMeanOverTheSeedsWithItsIntervalAndTheClosu
   const std::string md = HeldoutSummaryMarkdown(HeldoutOptions(), {FinalStage()});
   // mean 62.5, s = 17.678, t(0.975, 1) = 12.706: 62.5 +- 158.8
   EXPECT_NE(md.find("| circle | core | 0.400 | 0.150 | +62.5 | -96.3 to +221.3 | +50.0 (seed 101) | 2 of 2 | 6 / 0 / "
-                    "1 |"),
+                    "1 | 4 / 0 / 2 |"),
             std::string::npos)
       << md;
   EXPECT_NE(md.find("estimator parameter overrides: none (every parameter as committed)"), std::string::npos);

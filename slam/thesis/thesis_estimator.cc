@@ -9,6 +9,7 @@
 #include "slam/internal/registration.h"
 #include "slam/internal/se2.h"
 #include "slam/internal/voxel_map.h"
+#include "slam/thesis/thesis_loop_target.h"
 
 namespace wb {
 
@@ -145,42 +146,36 @@ class ThesisEstimator : public Estimator {
     submaps_.push_back(std::move(submap));
 
     // Front-end target: this submap and the previous num_targeted_cloud - 1.
-    Cloud target_world_m;
     const int last = static_cast<int>(submaps_.size()) - 1;
-    for (int k = std::max(0, last - std::max(1, options_.num_targeted_cloud) + 1); k <= last; ++k) {
-      const Submap& s = submaps_[static_cast<size_t>(k)];
-      for (const Eigen::Vector3d& p : s.tips_submap_m) target_world_m.push_back(s.T_world_submap * p);
-    }
-    front_gicp_.SetTarget(target_world_m);
+    front_gicp_.SetTarget(SubmapsInWorld(std::max(0, last - options_.num_targeted_cloud + 1), last));
     SearchLoop();
   }
 
-  // graph_based_slam searchLoop for the latest submap, with the window bounded
-  // at both ends and never holding the latest submap
-  // ([lidarslam-ros2: graph_based_slam_component.cpp], index overflow).
+  // The tips of submaps first..last at their front-end poses.
+  Cloud SubmapsInWorld(int first, int last) const {
+    Cloud world_m;
+    for (int k = first; k <= last; ++k) {
+      const Submap& s = submaps_[static_cast<size_t>(k)];
+      for (const Eigen::Vector3d& p : s.tips_submap_m) world_m.push_back(s.T_world_submap * p);
+    }
+    return world_m;
+  }
+
+  // graph_based_slam searchLoop for the latest submap: its cloud, in the world
+  // at its front-end pose, registered from the identity onto the candidate's
+  // window ([lidarslam-ros2: graph_based_slam_component.cpp]).
   void SearchLoop() {
     const int latest = static_cast<int>(submaps_.size()) - 1;
     const Submap& l = submaps_.back();
-    int id_min = -1;
-    double min_distance_m = 0.0;
-    for (int i = 0; i < latest; ++i) {
-      const Submap& s = submaps_[static_cast<size_t>(i)];
-      if (l.distance_m - s.distance_m <= options_.distance_loop_closure_m) continue;
-      const double d = (l.T_world_submap.translation() - s.T_world_submap.translation()).norm();
-      if (d >= options_.range_of_searching_loop_closure_m) continue;
-      if (id_min < 0 || d < min_distance_m) {
-        id_min = i;
-        min_distance_m = d;
-      }
-    }
-    if (id_min < 0) return;
-    Cloud target_world_m;
-    for (int j = std::max(0, id_min - options_.search_submap_num);
-         j <= std::min(latest - 1, id_min + options_.search_submap_num); ++j) {
-      const Submap& s = submaps_[static_cast<size_t>(j)];
-      for (const Eigen::Vector3d& p : s.tips_submap_m) target_world_m.push_back(s.T_world_submap * p);
-    }
-    target_world_m = internal::VoxelDownsample(target_world_m, options_.voxel_leaf_size_m);
+    std::vector<ThesisSubmapPlace> places;
+    for (const Submap& s : submaps_) places.push_back({s.T_world_submap.translation(), s.distance_m});
+    const ThesisLoopTarget window =
+        FindThesisLoopTarget(places, options_.distance_loop_closure_m, options_.range_of_searching_loop_closure_m,
+                             options_.search_submap_num);
+    if (window.candidate < 0) return;
+    const int id_min = window.candidate;
+    const Cloud target_world_m = internal::VoxelDownsample(SubmapsInWorld(window.first_target, window.last_target),
+                                                           options_.voxel_leaf_size_m);
     const Cloud source_world_m = Transformed(l.tips_submap_m, l.T_world_submap);
     const size_t needed = static_cast<size_t>(options_.gicp_k_correspondences);
     if (source_world_m.size() < needed || target_world_m.size() < needed) return;

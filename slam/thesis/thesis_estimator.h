@@ -4,9 +4,11 @@
 // [lidarslam-ros2], the baseline "core" must beat. Front end: scan-to-map GICP of
 // every frame's whisker tips, its pose replacing odometry (odometry only as the
 // guess), a submap every trans_for_mapupdate of translation. Back end: at each
-// submap, the nearest earlier submap beyond a travelled-distance gap and within
-// a search radius, GICP from the identity, accepted on the fitness score alone;
-// pose graph with identity information, the front end never corrected.
+// submap, the original's candidate rule (FindThesisLoopTarget: its target window
+// may hold the newest submap, as there), GICP of the newest submap from the
+// identity, accepted on the fitness score alone; pose graph with identity
+// information over the front-end poses, the front end never corrected.
+// What still differs from the original, and why: docs/thesis_baseline.md.
 
 #include <memory>
 #include <string>

@@ -20,6 +20,7 @@ wb_add_test_program(slam_tests
     internal/pose_graph_test.cc
     internal/registration_test.cc
     place_recognition/place_recognition_test.cc
+    thesis/thesis_loop_target_test.cc
     thesis/thesis_options_test.cc
   LIBS wb_slam
   LONG "CoreEstimator.MergingRevisits*:CoreEstimator.TheGyroBiasTheLoopsMeasure*:CalibrateFromSpins.ACleanSpin*"

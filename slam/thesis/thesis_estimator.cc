@@ -70,7 +70,6 @@ class ThesisEstimator : public Estimator {
   Eigen::Isometry3d Process(const EstimatorFrame& frame) override {
     Cloud scan_robot_m;
     for (const TipObservation& tip : frame.contacts) scan_robot_m.push_back(tip.tip_robot_m);
-    scan_robot_m = internal::VoxelDownsample(scan_robot_m, options_.vg_size_for_input_m);
     const int frame_index = static_cast<int>(T_front_frame_.size());
 
     if (submaps_.empty()) {
@@ -78,8 +77,11 @@ class ThesisEstimator : public Estimator {
     } else {
       const Eigen::Isometry3d guess =
           options_.use_odom ? T_world_robot_ * T_odom_previous_.inverse() * frame.T_odom_robot : T_world_robot_;
-      // Convergence and fitness unchecked, as in lidarslam's receiveCloud.
-      T_world_robot_ = front_gicp_.Align(scan_robot_m, guess).T_target_source;
+      // Convergence and fitness unchecked, as in lidarslam's receiveCloud; the
+      // input filter is the registration's alone, the map keeps the raw scan.
+      T_world_robot_ =
+          front_gicp_.Align(internal::VoxelDownsample(scan_robot_m, options_.vg_size_for_input_m), guess)
+              .T_target_source;
     }
     T_odom_previous_ = frame.T_odom_robot;
     T_front_frame_.Append(ToPoseRecord(T_world_robot_));
@@ -145,9 +147,12 @@ class ThesisEstimator : public Estimator {
     pending_world_m_.clear();
     submaps_.push_back(std::move(submap));
 
-    // Front-end target: this submap and the previous num_targeted_cloud - 1.
+    // Front-end target: this submap and the previous num_targeted_cloud - 1,
+    // through the input filter but for the first (updateMap and initializeMap).
     const int last = static_cast<int>(submaps_.size()) - 1;
-    front_gicp_.SetTarget(SubmapsInWorld(std::max(0, last - options_.num_targeted_cloud + 1), last));
+    const Cloud target_world_m = SubmapsInWorld(std::max(0, last - options_.num_targeted_cloud + 1), last);
+    front_gicp_.SetTarget(last == 0 ? target_world_m
+                                    : internal::VoxelDownsample(target_world_m, options_.vg_size_for_input_m));
     SearchLoop();
   }
 

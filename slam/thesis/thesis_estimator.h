@@ -50,7 +50,7 @@ struct ThesisOptions {
   template <class V>
   void Visit(V& v) {
     v(WB_FIELD(trans_for_mapupdate_m, "front-end translation between submaps"));
-    v(WB_FIELD(vg_size_for_input_m, "voxel filter of a frame's tips; 0: none"));
+    v(WB_FIELD(vg_size_for_input_m, "voxel filter of what the front end registers (scan, target); 0: none"));
     v(WB_FIELD(vg_size_for_map_m, "voxel filter of a submap's tips"));
     v(WB_FIELD(num_targeted_cloud, "submaps in the front end's target"));
     v(WB_FIELD(gicp_corr_dist_threshold_m, "front-end GICP correspondence distance"));

@@ -23,9 +23,9 @@ namespace wb {
 struct ThesisOptions {
   // scan_matcher
   double trans_for_mapupdate_m = 1.5;  // lidarslam.yaml and code default
-  // lidarslam.yaml has 0.5, which merges a <= 64-tip scan into a handful of points;
-  // the thesis "modified [the package] to work with
-  // smaller amount of data", so no input filter.
+  // lidarslam.yaml has 0.5, which leaves no scan of <= 64 tips the 20 points GICP
+  // needs (the front end would be odometry); the thesis "modified [the package]
+  // to work with smaller amount of data", so no input filter.
   double vg_size_for_input_m = 0.0;
   double vg_size_for_map_m = 0.1;        // code default and lidarslam.yaml
   int num_targeted_cloud = 20;           // lidarslam.yaml

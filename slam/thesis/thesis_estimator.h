@@ -4,9 +4,11 @@
 // [lidarslam-ros2], the baseline "core" must beat. Front end: scan-to-map GICP of
 // every frame's whisker tips, its pose replacing odometry (odometry only as the
 // guess), a submap every trans_for_mapupdate of translation. Back end: at each
-// submap, the nearest earlier submap beyond a travelled-distance gap and within
-// a search radius, GICP from the identity, accepted on the fitness score alone;
-// pose graph with identity information, the front end never corrected.
+// submap, the original's candidate rule (FindThesisLoopTarget: its target window
+// may hold the newest submap, as there), GICP of the newest submap from the
+// identity, accepted on the fitness score alone; pose graph with identity
+// information over the front-end poses, the front end never corrected.
+// What still differs from the original, and why: docs/thesis_baseline.md.
 
 #include <memory>
 #include <string>
@@ -21,9 +23,9 @@ namespace wb {
 struct ThesisOptions {
   // scan_matcher
   double trans_for_mapupdate_m = 1.5;  // lidarslam.yaml and code default
-  // lidarslam.yaml has 0.5, which merges a <= 64-tip scan into a handful of points;
-  // the thesis "modified [the package] to work with
-  // smaller amount of data", so no input filter.
+  // lidarslam.yaml has 0.5, which leaves no scan of <= 64 tips the 20 points GICP
+  // needs (the front end would be odometry); the thesis "modified [the package]
+  // to work with smaller amount of data", so no input filter.
   double vg_size_for_input_m = 0.0;
   double vg_size_for_map_m = 0.1;        // code default and lidarslam.yaml
   int num_targeted_cloud = 20;           // lidarslam.yaml
@@ -48,7 +50,7 @@ struct ThesisOptions {
   template <class V>
   void Visit(V& v) {
     v(WB_FIELD(trans_for_mapupdate_m, "front-end translation between submaps"));
-    v(WB_FIELD(vg_size_for_input_m, "voxel filter of a frame's tips; 0: none"));
+    v(WB_FIELD(vg_size_for_input_m, "voxel filter of what the front end registers (scan, target); 0: none"));
     v(WB_FIELD(vg_size_for_map_m, "voxel filter of a submap's tips"));
     v(WB_FIELD(num_targeted_cloud, "submaps in the front end's target"));
     v(WB_FIELD(gicp_corr_dist_threshold_m, "front-end GICP correspondence distance"));

@@ -52,21 +52,35 @@ std::string ThesisAverage(StudyPhase phase, bool centralized, const std::string&
   return "n/a";
 }
 
+// The paired comparison with the configuration ranked just above (ranking.h), "-" for the first.
+std::string VersusAboveCell(const RankedConfiguration& r, bool first) {
+  if (first) return "-";
+  if (!r.versus_above) return "n/a";
+  const MeanWithInterval& d = r.versus_above->difference_pct;
+  return Pct(d.mean) + " (" + Pct(d.ci95_low) + " to " + Pct(d.ci95_high) + "): " +
+         VerdictName(r.versus_above->verdict);
+}
+
 void RankingTable(std::ostringstream& md, const StudyPlan& plan, const std::vector<RankedConfiguration>& ranked,
                   bool centralized) {
+  const bool paired = plan.seeds.size() >= 2;
   md << "| config |";
   for (const std::string& t : plan.tracks) md << " " << t << " | thesis " << t << " |";
-  md << " average (place) | thesis average (place) |\n|---|";
+  md << " average (place) | thesis average (place) |"
+     << (paired ? " vs the one above: mean, 95 % interval [%] (paired over seeds) |" : "") << "\n|---|";
   for (size_t i = 0; i < plan.tracks.size(); ++i) md << "---|---|";
-  md << "---|---|\n";
-  for (const RankedConfiguration& r : ranked) {
+  md << "---|---|" << (paired ? "---|" : "") << "\n";
+  for (size_t i = 0; i < ranked.size(); ++i) {
+    const RankedConfiguration& r = ranked[i];
     md << "| " << r.configuration << " |";
     for (const std::string& t : plan.tracks) {
       md << " " << Pct(r.difference_pct.at(t)) << " (" << r.place.at(t) << ") | "
          << ThesisDifference(plan.phase, centralized, r.configuration, t) << " |";
     }
     md << " " << Pct(r.average_difference_pct) << " (" << Fixed(r.average_place, 2) << ") | "
-       << ThesisAverage(plan.phase, centralized, r.configuration) << " |\n";
+       << ThesisAverage(plan.phase, centralized, r.configuration) << " |";
+    if (paired) md << " " << VersusAboveCell(r, i == 0) << " |";
+    md << "\n";
   }
 }
 

@@ -15,6 +15,7 @@ add_library(wb_golden
   png_io.cc
   renderer.cc
   snapshot.cc
+  strip_chart.cc
 )
 target_include_directories(wb_golden PUBLIC ${PROJECT_SOURCE_DIR})
 # libOSMesa only, never also libGL: libOSMesa exports the whole GL API, and with

@@ -16,6 +16,7 @@ namespace {
 
 using internal::Box;
 using internal::Canvas;
+using internal::FirstPixelOfLine;
 using internal::FormatTick;
 using internal::TextWidthPx;
 
@@ -101,12 +102,6 @@ CurveChartView ViewOf(const Layout& layout) {
   view.px_per_y = plot.height() / layout.y_axis.top;
   view.origin_px = {plot.x0 - view.px_per_x * layout.x_min, plot.y1};
   return view;
-}
-
-// First of 'width_px' whole pixels centred on 'centre_px'; they include the pixel
-// that holds 'centre_px'.
-double FirstPixelOfLine(double centre_px, int width_px) {
-  return std::floor(centre_px - 0.5 * width_px + 0.5);
 }
 
 // x ticks at round steps, at least kMinXTickSpacingFontPx apart; a label that

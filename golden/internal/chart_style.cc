@@ -60,15 +60,32 @@ ValueAxis RoundedValueAxis(double max_value) {
   return axis;
 }
 
+ValueAxis RoundedValueRange(double min_value, double max_value) {
+  if (!(min_value < 0.0)) return RoundedValueAxis(max_value);
+  ValueAxis axis;
+  axis.step = NiceStepAtLeast((max_value - min_value) / 5.0);
+  axis.bottom = std::floor(min_value * 1.05 / axis.step) * axis.step;
+  axis.top = std::ceil(max_value * 1.05 / axis.step) * axis.step;
+  return axis;
+}
+
+double ValueRow(const ValueAxis& axis, const Box& plot, double v) {
+  return std::floor(plot.y1 - plot.height() / (axis.top - axis.bottom) * (v - axis.bottom));
+}
+
 void DrawValueGrid(const ValueAxis& axis, const Box& plot, int text_scale, Canvas* canvas) {
-  const double px_per_unit = (plot.y1 - plot.y0) / axis.top;
-  // k counts steps so values do not accumulate error.
-  const int ticks = static_cast<int>(std::lround(axis.top / axis.step));
-  for (int k = 0; k <= ticks; ++k) {
-    const double y = std::floor(plot.y1 - px_per_unit * (k * axis.step));
-    if (k > 0) canvas->FillRect(plot.x0, y, plot.x1, y + 1, kChartGridRgb);
+  // Values count whole steps from 0 so they do not accumulate error.
+  const long first = std::lround(axis.bottom / axis.step);
+  const long last = std::lround(axis.top / axis.step);
+  for (long k = first; k <= last; ++k) {
+    const double y = ValueRow(axis, plot, k * axis.step);
+    if (k > first) canvas->FillRect(plot.x0, y, plot.x1, y + 1, kChartGridRgb);
     DrawYTickLabel(FormatTick(k * axis.step, axis.step), plot, y, text_scale, canvas);
   }
+}
+
+double FirstPixelOfLine(double centre_px, int width_px) {
+  return std::floor(centre_px - 0.5 * width_px + 0.5);
 }
 
 void DrawYTickLabel(const std::string& label, const Box& plot, double y_px, int text_scale,

@@ -1,9 +1,10 @@
 #pragma once
 
 // What the figures of golden/ share: the loop-error chart (chart.cc), the curve
-// chart (curve_chart.cc) and the map snapshot (snapshot.cc) have the same frame
+// chart (curve_chart.cc), the strip chart (strip_chart.cc) and the map snapshot
+// (snapshot.cc) have the same frame
 // (title, axis names, plot, legend panel on the right), text colour, tick labels
-// and legend rows. Keeping them here keeps the three figures alike.
+// and legend rows. Keeping them here keeps the figures alike.
 
 #include <functional>
 #include <limits>
@@ -61,19 +62,32 @@ struct FrameSpec {
 // plot would be narrower or lower than kMinPlotPx.
 FigureFrame LayOutFrame(const FrameSpec& spec, const char* caller);
 
-// A value axis from 0 up to 'top' in steps of 'step', both round (1, 2, 5 x 10^k).
+// A value axis from 'bottom' (0, or below for signed values) up to 'top' in
+// steps of 'step', a round value (1, 2, 5 x 10^k); both ends are whole steps.
 struct ValueAxis {
   double step = 0.1;
   double top = 0.1;
+  double bottom = 0.0;
 };
 
-// About five steps, with a little headroom above 'max_value' (>= 0).
+// About five steps from 0, with a little headroom above 'max_value' (>= 0).
 ValueAxis RoundedValueAxis(double max_value);
 
-// Horizontal grid lines (none at 0, where the x axis runs) and tick labels of
-// 'axis' over 'plot', whose bottom row is value 0 and top row axis.top: value v
-// at row floor(plot.y1 - plot.height() / axis.top * v).
+// About five steps over 'min_value' <= 0 <= 'max_value', with a little room
+// beyond either end; from 0 as RoundedValueAxis when 'min_value' is 0.
+ValueAxis RoundedValueRange(double min_value, double max_value);
+
+// Row of value 'v' on 'axis' over 'plot' (bottom row axis.bottom, top row
+// axis.top): floor(plot.y1 - plot.height() / (axis.top - axis.bottom) * (v - axis.bottom)).
+double ValueRow(const ValueAxis& axis, const Box& plot, double v);
+
+// Horizontal grid lines (none at the bottom, where the x axis runs) and tick
+// labels of 'axis' over 'plot', each at its ValueRow.
 void DrawValueGrid(const ValueAxis& axis, const Box& plot, int text_scale, Canvas* canvas);
+
+// First of 'width_px' whole pixels centred on 'centre_px'; they include the pixel
+// that holds 'centre_px' (a reference line's rows or columns).
+double FirstPixelOfLine(double centre_px, int width_px);
 
 // 'label' right-aligned 4 font pixels left of the plot, centred on row 'y_px'.
 void DrawYTickLabel(const std::string& label, const Box& plot, double y_px, int text_scale,

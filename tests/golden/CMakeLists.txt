@@ -2,7 +2,7 @@
 # WritePng (RGBA8 only) cannot.
 find_package(PNG REQUIRED)
 wb_add_test_program(golden_tests
-  SOURCES ../common/broken_rule.cc chart_test.cc curve_chart_test.cc image_compare_test.cc options_rules_test.cc png_io_test.cc renderer_test.cc snapshot_test.cc
+  SOURCES ../common/broken_rule.cc chart_test.cc curve_chart_test.cc image_compare_test.cc options_rules_test.cc png_io_test.cc renderer_test.cc snapshot_test.cc strip_chart_test.cc
   LIBS wb_golden PNG::PNG)
 
 # Golden cases (docs/golden.md): each track simulated once (1 loop, seed 1) and

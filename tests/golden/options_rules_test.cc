@@ -1,5 +1,6 @@
-// The rules of ImageCompareOptions, SnapshotOptions, ChartOptions and
-// CurveChartOptions, one test each, and the entry points that check them.
+// The rules of ImageCompareOptions, SnapshotOptions, ChartOptions,
+// CurveChartOptions and StripChartOptions, one test each, and the entry points
+// that check them.
 
 #include <gtest/gtest.h>
 
@@ -11,6 +12,7 @@
 #include "golden/curve_chart.h"
 #include "golden/image_compare.h"
 #include "golden/snapshot.h"
+#include "golden/strip_chart.h"
 #include "tests/common/broken_rule.h"
 
 namespace wb {
@@ -25,8 +27,8 @@ INSTANTIATE_TEST_SUITE_P(
                                     "max_differing_pixels must not be negative, got -1")),
     RuleName);
 
-// The rules of a figure's size, which SnapshotOptions, ChartOptions and
-// CurveChartOptions share, then the struct's own `rules`.
+// The rules of a figure's size, which SnapshotOptions and the charts' options
+// share, then the struct's own `rules`.
 template <class Options>
 std::vector<BrokenRule> FigureSizeRulesAnd(std::vector<BrokenRule> rules) {
   std::vector<BrokenRule> all = {
@@ -81,12 +83,26 @@ INSTANTIATE_TEST_SUITE_P(
                                   "reference_line_width_px must be in [1, 16], got 17")})),
     RuleName);
 
+INSTANTIATE_TEST_SUITE_P(
+    StripChartOptions, RuleTest,
+    testing::ValuesIn(FigureSizeRulesAnd<StripChartOptions>({
+        Broken<StripChartOptions>("ZeroLineWidthMustBeInRange", [](StripChartOptions* o) { o->zero_line_width_px = 0; },
+                                  "zero_line_width_px must be in [1, 16], got 0"),
+        Broken<StripChartOptions>("DotDiameterMustBePositive", [](StripChartOptions* o) { o->dot_diameter_px = -1.0; },
+                                  "dot_diameter_px must be positive and finite, got -1"),
+        Broken<StripChartOptions>("DotSpacingMustBeFinite", [](StripChartOptions* o) { o->dot_spacing_px = NAN; },
+                                  "dot_spacing_px must be positive and finite, got nan"),
+        Broken<StripChartOptions>("SummaryLineWidthMustBeInRange", [](StripChartOptions* o) { o->summary_line_width_px = 17; },
+                                  "summary_line_width_px must be in [1, 16], got 17")})),
+    RuleName);
+
 TEST(GoldenOptions, DefaultsAndTheGoldenChecksComparisonAreValid) {
   std::string why;
   EXPECT_TRUE(ImageCompareOptions{}.IsValid(&why)) << why;
   EXPECT_TRUE(SnapshotOptions{}.IsValid(&why)) << why;
   EXPECT_TRUE(ChartOptions{}.IsValid(&why)) << why;
   EXPECT_TRUE(CurveChartOptions{}.IsValid(&why)) << why;
+  EXPECT_TRUE(StripChartOptions{}.IsValid(&why)) << why;
   EXPECT_TRUE((ImageCompareOptions{/*channel_tolerance=*/3, /*max_differing_pixels=*/40}.IsValid(&why))) << why;
 }
 

@@ -14,9 +14,9 @@ namespace {
 using internal::Box;
 using internal::Canvas;
 using internal::FormatTick;
+using internal::kChartLegendRowGapFontPx;
+using internal::kChartLegendSwatchPx;
 using internal::TextWidthPx;
-
-constexpr int kLegendSwatchPx = 36;
 
 struct Layout {
   internal::FigureFrame frame;
@@ -47,18 +47,12 @@ Layout ComputeLayout(const std::vector<ChartSeries>& series, const ChartOptions&
       max_rmse = std::max(max_rmse, value);
     }
     layout.loops = std::max(layout.loops, static_cast<int>(one.rmse_m.size()));
-    panel_w = std::max(panel_w, internal::LegendColumn::RowWidthPx(one.label, kLegendSwatchPx, s));
+    panel_w = std::max(panel_w, internal::LegendColumn::RowWidthPx(one.label, kChartLegendSwatchPx, s));
   }
   layout.y_axis = internal::RoundedValueAxis(max_rmse);
-  internal::FrameSpec spec;
-  spec.width_px = options.width_px;
-  spec.height_px = options.height_px;
-  spec.margin_px = options.margin_px;
-  spec.text_scale = s;
-  spec.has_title = !options.title.empty();
-  spec.y_tick_label_width_px = TextWidthPx(FormatTick(layout.y_axis.top, layout.y_axis.step), s);
-  spec.panel_width_px = panel_w;
-  layout.frame = internal::LayOutFrame(spec, "RenderLoopErrorChart");
+  layout.frame = internal::LayOutFrame(
+      internal::ChartFrameSpec(options, TextWidthPx(FormatTick(layout.y_axis.top, layout.y_axis.step), s), panel_w),
+      "RenderLoopErrorChart");
   return layout;
 }
 
@@ -153,7 +147,8 @@ Image RenderLoopErrorChart(const std::vector<ChartSeries>& series, const ChartOp
     }
   }
 
-  internal::LegendColumn legend(layout.frame.panel.x0, plot.y0, kLegendSwatchPx, s, 4);
+  internal::LegendColumn legend(layout.frame.panel.x0, plot.y0, kChartLegendSwatchPx, s,
+                                kChartLegendRowGapFontPx);
   for (size_t k = 0; k < series.size(); ++k) {
     legend.AddRow(series[k].label, [&](const Box& swatch) {
       const double mid = 0.5 * (swatch.y0 + swatch.y1);

@@ -18,12 +18,11 @@ using internal::Box;
 using internal::Canvas;
 using internal::FirstPixelOfLine;
 using internal::FormatTick;
+using internal::kChartLegendRowGapFontPx;
+using internal::kChartLegendSwatchPx;
 using internal::TextWidthPx;
 
 constexpr const char* kCaller = "RenderCurveChart";
-// As the loop chart's, so the two read alike side by side.
-constexpr int kLegendSwatchPx = 36;
-constexpr int kLegendRowGapFontPx = 4;
 // Legend swatch of a series: at least this thick, or a thin line is hard to see.
 constexpr double kMinSwatchLineWidthPx = 3.0;
 // Ticks on the x axis at least this many font pixels apart.
@@ -80,18 +79,12 @@ Layout ComputeLayout(const std::vector<CurveSeries>& series, const CurveChartOpt
   int panel_w = 0;
   ForEachLegendLabel(series, options, [&](const std::string& label) {
     if (!label.empty()) {
-      panel_w = std::max(panel_w, internal::LegendColumn::RowWidthPx(label, kLegendSwatchPx, s));
+      panel_w = std::max(panel_w, internal::LegendColumn::RowWidthPx(label, kChartLegendSwatchPx, s));
     }
   });
-  internal::FrameSpec spec;
-  spec.width_px = options.width_px;
-  spec.height_px = options.height_px;
-  spec.margin_px = options.margin_px;
-  spec.text_scale = s;
-  spec.has_title = !options.title.empty();
-  spec.y_tick_label_width_px = TextWidthPx(FormatTick(layout.y_axis.top, layout.y_axis.step), s);
-  spec.panel_width_px = panel_w;
-  layout.frame = internal::LayOutFrame(spec, kCaller);
+  layout.frame = internal::LayOutFrame(
+      internal::ChartFrameSpec(options, TextWidthPx(FormatTick(layout.y_axis.top, layout.y_axis.step), s), panel_w),
+      kCaller);
   return layout;
 }
 
@@ -157,8 +150,8 @@ void DrawLegend(const std::vector<CurveSeries>& series, const CurveChartOptions&
                 const Layout& layout, Canvas* canvas) {
   const int s = options.text_scale;
   const int w = options.reference_line_width_px;
-  internal::LegendColumn legend(layout.frame.panel.x0, layout.frame.plot.y0, kLegendSwatchPx, s,
-                                kLegendRowGapFontPx);
+  internal::LegendColumn legend(layout.frame.panel.x0, layout.frame.plot.y0, kChartLegendSwatchPx, s,
+                                kChartLegendRowGapFontPx);
   const auto row = [&](const std::string& label, const std::function<void(const Box&)>& swatch) {
     if (!label.empty()) legend.AddRow(label, swatch, canvas);
   };

@@ -16,12 +16,11 @@ using internal::Box;
 using internal::Canvas;
 using internal::FirstPixelOfLine;
 using internal::FormatTick;
+using internal::kChartLegendRowGapFontPx;
+using internal::kChartLegendSwatchPx;
 using internal::TextWidthPx;
 
 constexpr const char* kCaller = "RenderStripChart";
-// As the other charts', so they read alike side by side.
-constexpr int kLegendSwatchPx = 36;
-constexpr int kLegendRowGapFontPx = 4;
 // From the last dot's centre to the whisker, in dot diameters: clear of the dot.
 constexpr double kWhiskerGapDiameters = 1.2;
 
@@ -68,19 +67,11 @@ Layout ComputeLayout(const std::vector<StripGroup>& groups, const StripChartOpti
   const int s = options.text_scale;
   int panel_w = 0;
   for (const std::string* label : {&options.zero_label, &options.dot_label, &options.summary_label}) {
-    panel_w = std::max(panel_w, internal::LegendColumn::RowWidthPx(*label, kLegendSwatchPx, s));
+    panel_w = std::max(panel_w, internal::LegendColumn::RowWidthPx(*label, kChartLegendSwatchPx, s));
   }
-  internal::FrameSpec spec;
-  spec.width_px = options.width_px;
-  spec.height_px = options.height_px;
-  spec.margin_px = options.margin_px;
-  spec.text_scale = s;
-  spec.has_title = !options.title.empty();
-  spec.y_tick_label_width_px =
-      std::max(TextWidthPx(FormatTick(layout.y_axis.top, layout.y_axis.step), s),
-               TextWidthPx(FormatTick(layout.y_axis.bottom, layout.y_axis.step), s));
-  spec.panel_width_px = panel_w;
-  layout.frame = internal::LayOutFrame(spec, kCaller);
+  const int tick_label_w = std::max(TextWidthPx(FormatTick(layout.y_axis.top, layout.y_axis.step), s),
+                                    TextWidthPx(FormatTick(layout.y_axis.bottom, layout.y_axis.step), s));
+  layout.frame = internal::LayOutFrame(internal::ChartFrameSpec(options, tick_label_w, panel_w), kCaller);
   return layout;
 }
 
@@ -139,8 +130,8 @@ void DrawGroups(const std::vector<StripGroup>& groups, const StripChartView& vie
 
 void DrawLegend(const StripChartOptions& options, const Layout& layout, Canvas* canvas) {
   const int s = options.text_scale;
-  internal::LegendColumn legend(layout.frame.panel.x0, layout.frame.plot.y0, kLegendSwatchPx, s,
-                                kLegendRowGapFontPx);
+  internal::LegendColumn legend(layout.frame.panel.x0, layout.frame.plot.y0, kChartLegendSwatchPx, s,
+                                kChartLegendRowGapFontPx);
   legend.AddRow(options.zero_label, [&](const Box& box) {
     const double y = FirstPixelOfLine(0.5 * (box.y0 + box.y1), options.zero_line_width_px);
     canvas->FillRect(box.x0, y, box.x1, y + options.zero_line_width_px, options.zero_rgb);
@@ -150,7 +141,8 @@ void DrawLegend(const StripChartOptions& options, const Layout& layout, Canvas* 
                      internal::kChartAxisRgb);
   }, canvas);
   legend.AddRow(options.summary_label, [&](const Box& box) {
-    DrawBarAndWhisker(box.x0, box.x1 - 0.5 * options.dot_diameter_px, 0.5 * (box.y0 + box.y1), box.y1 - 1,
+    // The cap a dot's radius clear of the label.
+    DrawBarAndWhisker(box.x0, box.x1 - options.dot_diameter_px, 0.5 * (box.y0 + box.y1), box.y1 - 1,
                       box.y0, options, canvas);
   }, canvas);
 }
@@ -187,7 +179,10 @@ Image RenderStripChart(const std::vector<StripGroup>& groups, const StripChartOp
   const int s = options.text_scale;
   Canvas canvas;
 
+  // Back to front: grid, axes, the zero line (over the x axis when no value is
+  // negative, so odometry stays visible), then the groups.
   internal::DrawValueGrid(layout.y_axis, plot, s, &canvas);
+  internal::DrawLeftAndBottomAxes(plot, &canvas);
   const int zero_w = options.zero_line_width_px;
   const double zero_y = FirstPixelOfLine(view.ToPixel(0.0, 0.0).y(), zero_w);
   canvas.FillRect(plot.x0, zero_y, plot.x1, zero_y + zero_w, options.zero_rgb);
@@ -197,7 +192,6 @@ Image RenderStripChart(const std::vector<StripGroup>& groups, const StripChartOp
     const double x = std::floor(view.ToPixel(static_cast<double>(k), 0.0).x());
     if (x_labels.Draw(x, groups[k].label, &canvas)) internal::DrawXTickMark(x, plot, s, &canvas);
   }
-  internal::DrawLeftAndBottomAxes(plot, &canvas);
   internal::DrawAxisNames(plot, options.x_label, options.y_label, options.margin_px, s, &canvas);
   DrawLegend(options, layout, &canvas);
   if (!options.title.empty()) {

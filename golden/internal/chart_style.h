@@ -56,6 +56,21 @@ struct FrameSpec {
   int panel_width_px = 0;
 };
 
+// The frame of a chart from its 'options' (width_px, height_px, margin_px,
+// text_scale, title) and what its axis and legend need.
+template <class Options>
+FrameSpec ChartFrameSpec(const Options& options, int y_tick_label_width_px, int panel_width_px) {
+  FrameSpec spec;
+  spec.width_px = options.width_px;
+  spec.height_px = options.height_px;
+  spec.margin_px = options.margin_px;
+  spec.text_scale = options.text_scale;
+  spec.has_title = !options.title.empty();
+  spec.y_tick_label_width_px = y_tick_label_width_px;
+  spec.panel_width_px = panel_width_px;
+  return spec;
+}
+
 // Title (if any) and the y axis name above the plot, tick labels left of it, tick
 // labels and the x axis name below it, the panel right of it; corners rounded to
 // whole pixels. Throws std::invalid_argument, prefixed with 'caller', when the
@@ -128,6 +143,11 @@ inline int TitleScale(int text_scale) { return text_scale + 1; }
 // (a title wider than the plot would otherwise run off the image).
 void DrawTitle(const std::string& title, const Box& plot, double top_px, double min_left_px,
                int text_scale, Canvas* canvas);
+
+// The charts' legend swatches and the gap between their rows, in font pixels
+// (the snapshot's legend is its own).
+constexpr int kChartLegendSwatchPx = 36;
+constexpr int kChartLegendRowGapFontPx = 4;
 
 // Legend rows down the panel: a swatch 'swatch_width_px' wide and as high as the
 // glyphs, then the label 4 font pixels right of it.

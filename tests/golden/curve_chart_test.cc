@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "golden/internal/chart_style.h"
+#include "tests/golden/pixel_at.h"
 
 namespace wb {
 namespace {
@@ -19,17 +20,6 @@ const Rgb8 kSeriesRgb{0, 110, 220};
 const Rgb8 kThresholdRgb{220, 60, 40};
 const Rgb8 kTurnEndRgb{30, 160, 60};
 const Rgb8 kBandRgb{255, 235, 200};
-
-Rgb8 PixelAt(const Image& image, const Eigen::Vector2d& p_px) {
-  const int column = static_cast<int>(std::floor(p_px.x()));
-  const int row = static_cast<int>(std::floor(p_px.y()));
-  if (column < 0 || column >= image.width || row < 0 || row >= image.height) {
-    ADD_FAILURE() << "pixel " << p_px.transpose() << " lies outside the image";
-    return {1, 2, 3};
-  }
-  const size_t i = (static_cast<size_t>(row) * image.width + column) * 4;
-  return {image.rgba[i], image.rgba[i + 1], image.rgba[i + 2]};
-}
 
 // 'n' samples of 'value' at x = 0, 1, ..., n - 1.
 std::vector<CurveSeries> Flat(double value, int n = 100) {

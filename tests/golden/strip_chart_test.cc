@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "tests/common/broken_rule.h"
+#include "tests/golden/pixel_at.h"
 
 namespace wb {
 namespace {
@@ -16,17 +17,6 @@ const Rgb8 kWhite{255, 255, 255};
 const Rgb8 kOdometryRgb{142, 68, 173};
 const Rgb8 kCoreRgb{0, 114, 189};
 const Rgb8 kThesisRgb{217, 83, 25};
-
-Rgb8 PixelAt(const Image& image, const Eigen::Vector2d& p_px) {
-  const int column = static_cast<int>(std::floor(p_px.x()));
-  const int row = static_cast<int>(std::floor(p_px.y()));
-  if (column < 0 || column >= image.width || row < 0 || row >= image.height) {
-    ADD_FAILURE() << "pixel " << p_px.transpose() << " lies outside the image";
-    return {1, 2, 3};
-  }
-  const size_t i = (static_cast<size_t>(row) * image.width + column) * 4;
-  return {image.rgba[i], image.rgba[i + 1], image.rgba[i + 2]};
-}
 
 // Five seeds of two estimators, from -10 % to +20 %, with made-up intervals.
 std::vector<StripGroup> TwoEstimators() {

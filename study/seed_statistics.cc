@@ -27,7 +27,6 @@ void AddGroup(const StudyPlan& plan, const std::vector<StudyRunRecord>& runs,
   s.config = key.config;
   s.estimator = key.estimator;
   s.faults = key.faults;
-  std::vector<double> per_seed;
   for (uint64_t seed : plan.seeds) {
     double sum = 0.0;
     int count = 0;
@@ -39,14 +38,17 @@ void AddGroup(const StudyPlan& plan, const std::vector<StudyRunRecord>& runs,
       s.runs_better_than_odometry += r.difference_pct > 0.0;
     }
     if (count == 0) continue;
-    per_seed.push_back(sum / count);
-    if (per_seed.size() == 1 || per_seed.back() < s.worst_difference_pct) {
-      s.worst_difference_pct = per_seed.back();
+    const double value = sum / count;
+    s.per_seed.push_back({seed, value});
+    if (s.per_seed.size() == 1 || value < s.worst_difference_pct) {
+      s.worst_difference_pct = value;
       s.worst_seed = seed;
     }
   }
-  if (per_seed.empty()) return;
-  s.difference_pct = MeanAndInterval(per_seed);
+  if (s.per_seed.empty()) return;
+  std::vector<double> values;
+  for (const SeedValue& v : s.per_seed) values.push_back(v.difference_pct);
+  s.difference_pct = MeanAndInterval(values);
   all->push_back(std::move(s));
 }
 

@@ -28,6 +28,12 @@ struct MeanWithInterval {
 // Throws std::invalid_argument for no values.
 MeanWithInterval MeanAndInterval(const std::vector<double>& values);
 
+// A group's value for one seed: the mean difference of its runs with that seed.
+struct SeedValue {
+  uint64_t seed = 0;
+  double difference_pct = 0.0;
+};
+
 // Difference to odometry (final loop, %) of one group of runs over the seeds.
 struct SeedStatistics {
   std::string track;          // "" over every track
@@ -35,6 +41,7 @@ struct SeedStatistics {
   std::string estimator;
   std::string faults = "none";
   MeanWithInterval difference_pct;  // over the seeds
+  std::vector<SeedValue> per_seed;  // what difference_pct is over, in the plan's order (the strip chart's dots)
   double worst_difference_pct = 0.0;
   uint64_t worst_seed = 0;
   int runs = 0;                       // (cell, seed) pairs

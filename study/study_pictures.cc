@@ -1,17 +1,23 @@
 #include "study/study_pictures.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "common/file_util.h"
 #include "golden/chart.h"
 #include "golden/png_io.h"
+#include "golden/strip_chart.h"
 #include "replay/run_snapshot.h"
 #include "study/thesis_reference.h"
 
 namespace wb {
 
 namespace {
+
+// Of the estimators but odometry, in the plan's order, in both charts.
+const Rgb8 kPalette[] = {{0, 114, 189}, {217, 83, 25}, {119, 172, 48}, {126, 47, 142}};
+const Rgb8 kOdometryChartRgb{kOdometryRgb[0], kOdometryRgb[1], kOdometryRgb[2]};
 
 const StudyRunRecord* FindRun(const std::vector<StudyRunRecord>& runs, const std::string& track,
                               const std::string& config, const std::string& estimator, uint64_t seed) {
@@ -28,11 +34,10 @@ const StudyRunRecord* FindRun(const std::vector<StudyRunRecord>& runs, const std
 // final test of S2, the thesis's Table 4.
 std::vector<ChartSeries> LoopErrorSeries(const StudyPlan& plan, const StudyResult& result, const std::string& track,
                                          const std::string& config, const StudyRunRecord& featured) {
-  static const Rgb8 kPalette[] = {{0, 114, 189}, {217, 83, 25}, {119, 172, 48}, {126, 47, 142}};
   const uint64_t seed = plan.seeds.front();
   std::vector<ChartSeries> series(1);
   series[0].label = "odometry";
-  series[0].rgb = {kOdometryRgb[0], kOdometryRgb[1], kOdometryRgb[2]};
+  series[0].rgb = kOdometryChartRgb;
   for (const StudyLoopRecord& loop : featured.per_loop) series[0].rmse_m.push_back(loop.odom_rmse_m);
   size_t colour = 0;
   for (const std::string& e : plan.estimators) {
@@ -58,7 +63,40 @@ std::vector<ChartSeries> LoopErrorSeries(const StudyPlan& plan, const StudyResul
   return series;
 }
 
+void RenderSeedChart(const StudyPlan& plan, const StudyResult& result, const std::string& track,
+                     const std::string& path) {
+  StripChartOptions chart;
+  chart.title = track + ": each seed, mean over " + std::to_string(plan.configurations.size()) + " configuration" +
+                (plan.configurations.size() == 1 ? "" : "s");
+  chart.zero_rgb = kOdometryChartRgb;
+  WritePng(path, RenderStripChart(SeedChartGroups(plan, result, track), chart));
+}
+
 }  // namespace
+
+std::vector<StripGroup> SeedChartGroups(const StudyPlan& plan, const StudyResult& result, const std::string& track) {
+  std::vector<StripGroup> groups;
+  for (const std::string& e : plan.estimators) {
+    if (e == "odometry") continue;
+    StripGroup group;
+    group.label = e;
+    group.rgb = kPalette[groups.size() % 4];
+    for (const SeedStatistics& s : result.seed_statistics) {
+      if (s.track != track || !s.config.empty() || s.estimator != e || s.faults != "none") continue;
+      for (const SeedValue& v : s.per_seed) group.values.push_back(v.difference_pct);
+      group.mean = s.difference_pct.mean;
+      group.interval_low = s.difference_pct.ci95_low;
+      group.interval_high = s.difference_pct.ci95_high;
+    }
+    groups.push_back(group);
+  }
+  return groups;
+}
+
+bool HasSeedCharts(const StudyPlan& plan) {
+  const auto slam = [](const std::string& e) { return e != "odometry"; };
+  return plan.seeds.size() >= 2 && std::any_of(plan.estimators.begin(), plan.estimators.end(), slam);
+}
 
 std::string FeaturedConfiguration(const StudyPlan& plan, const StudyResult& result) {
   for (const std::string& c : plan.configurations) {
@@ -80,6 +118,7 @@ void RenderPictures(const StudyPlan& plan, const StudyResult& result, const std:
     chart.title = track + ", " + config + ": RMSE at the end of each loop";
     WritePng(phase_dir + "/charts/" + track + ".png",
              RenderLoopErrorChart(LoopErrorSeries(plan, result, track, config, *featured), chart));
+    if (HasSeedCharts(plan)) RenderSeedChart(plan, result, track, phase_dir + "/charts/" + track + "_seeds.png");
   }
 }
 

@@ -302,8 +302,10 @@ void RankingSections(std::ostringstream& md, const StudyPlan& plan, const StudyR
 }
 
 // Per track and estimator, and per estimator over every track: the mean over
-// the configurations of each seed, over the seeds (seed_statistics.h).
-void SeedTable(std::ostringstream& md, const StudyPlan& plan, const std::vector<SeedStatistics>& statistics) {
+// the configurations of each seed, over the seeds (seed_statistics.h); with
+// `pictures`, each track's seeds as a strip chart (study_pictures.h).
+void SeedTable(std::ostringstream& md, const StudyPlan& plan, const std::vector<SeedStatistics>& statistics,
+               bool pictures) {
   md << "\n## Over the " << plan.seeds.size()
      << " seeds: difference to odometry, mean with its 95 % confidence interval (Student's t)\n\n"
         "| faults | track | estimator | mean [%] | 95 % interval [%] | std. dev. [%] | worst seed [%] | runs "
@@ -316,6 +318,10 @@ void SeedTable(std::ostringstream& md, const StudyPlan& plan, const std::vector<
        << " | " << Pct(s.worst_difference_pct) << " (seed " << s.worst_seed << ") | " << s.runs_better_than_odometry
        << " of " << s.runs << " |\n";
   }
+  if (!pictures || !HasSeedCharts(plan)) return;
+  md << "\nEach seed's difference to odometry (dots, without faults), the mean (bar) and its 95 % interval "
+        "(whisker), per track:\n\n";
+  for (const std::string& t : plan.tracks) md << "![" << t << " per seed](charts/" << t << "_seeds.png)\n";
 }
 
 }  // namespace
@@ -323,7 +329,7 @@ void SeedTable(std::ostringstream& md, const StudyPlan& plan, const std::vector<
 std::string ReportMarkdown(const StudyPlan& plan, const StudyResult& result, bool pictures) {
   std::ostringstream md;
   ReportHead(md, plan, result);
-  if (plan.seeds.size() >= 2) SeedTable(md, plan, result.seed_statistics);
+  if (plan.seeds.size() >= 2) SeedTable(md, plan, result.seed_statistics, pictures);
   if (plan.phase == StudyPhase::kFaults) {
     md << "\n## Sensor faults: final-loop RMSE per case\n\n";
     FaultTable(md, plan, result.runs);

@@ -14,6 +14,7 @@ wb_add_test_program(study_tests
     seed_list_test.cc
     seed_statistics_test.cc
     study_options_test.cc
+    study_pictures_test.cc
     study_plan_test.cc
     study_record_test.cc
     study_shard_test.cc

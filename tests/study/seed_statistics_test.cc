@@ -45,13 +45,19 @@ StudyRunRecord CoreRun(const std::string& config, uint64_t seed, double differen
   return r;
 }
 
-TEST(StatisticsOverSeeds, GroupsCellsTracksAndEstimatorsWithTheWorstSeed) {
+// core on the line in S2 and N3, seeds 100-102.
+StudyPlan LinePlan() {
   StudyPlan plan;
   plan.tracks = {"line"};
   plan.configurations = {"S2", "N3"};
   plan.estimators = {"core"};
   plan.seeds = {100, 101, 102};
   plan.fault_cases = {{"none", {}, ""}};
+  return plan;
+}
+
+TEST(StatisticsOverSeeds, GroupsCellsTracksAndEstimatorsWithTheWorstSeed) {
+  const StudyPlan plan = LinePlan();
   const std::vector<StudyRunRecord> runs = {CoreRun("S2", 100, 50), CoreRun("N3", 100, 30), CoreRun("S2", 101, 60),
                                             CoreRun("N3", 101, -10), CoreRun("S2", 102, 40), CoreRun("N3", 102, 20)};
   const std::vector<SeedStatistics> s = StatisticsOverSeeds(plan, runs);
@@ -70,6 +76,25 @@ TEST(StatisticsOverSeeds, GroupsCellsTracksAndEstimatorsWithTheWorstSeed) {
   EXPECT_EQ(s[2].runs, 6);
   EXPECT_EQ(s[2].runs_better_than_odometry, 5);
   EXPECT_EQ(s[3].track, "");
+}
+
+TEST(StatisticsOverSeeds, KeepsEachSeedsValueTheMeanIsOver) {
+  const StudyPlan plan = LinePlan();
+  // Seed 101 ran S2 only.
+  const std::vector<StudyRunRecord> runs = {CoreRun("S2", 100, 50), CoreRun("N3", 100, 30), CoreRun("S2", 101, 60),
+                                            CoreRun("S2", 102, 40), CoreRun("N3", 102, 20)};
+  const std::vector<SeedStatistics> s = StatisticsOverSeeds(plan, runs);
+  ASSERT_EQ(s.size(), 4u);
+  const SeedStatistics& line = s[2];  // over both configurations
+  ASSERT_EQ(line.per_seed.size(), 3u);
+  EXPECT_EQ(line.per_seed[0].seed, 100u);
+  EXPECT_DOUBLE_EQ(line.per_seed[0].difference_pct, 40.0);
+  EXPECT_EQ(line.per_seed[1].seed, 101u);
+  EXPECT_DOUBLE_EQ(line.per_seed[1].difference_pct, 60.0);
+  EXPECT_DOUBLE_EQ(line.per_seed[2].difference_pct, 30.0);
+  EXPECT_DOUBLE_EQ(line.difference_pct.mean, 130.0 / 3.0);
+  ASSERT_EQ(s[1].per_seed.size(), 2u);  // N3: seeds 100 and 102
+  EXPECT_EQ(s[1].per_seed[1].seed, 102u);
 }
 
 }  // namespace

@@ -53,21 +53,35 @@ std::string ThesisAverage(StudyPhase phase, bool centralized, const std::string&
   return "n/a";
 }
 
+// The paired comparison with the configuration ranked just above (ranking.h), "-" for the first.
+std::string VersusAboveCell(const RankedConfiguration& r, bool first) {
+  if (first) return "-";
+  if (!r.versus_above) return "n/a";
+  const MeanWithInterval& d = r.versus_above->difference_pct;
+  return Pct(d.mean) + " (" + Pct(d.ci95_low) + " to " + Pct(d.ci95_high) + "): " +
+         VerdictName(r.versus_above->verdict);
+}
+
 void RankingTable(std::ostringstream& md, const StudyPlan& plan, const std::vector<RankedConfiguration>& ranked,
                   bool centralized) {
+  const bool paired = plan.seeds.size() >= 2;
   md << "| config |";
   for (const std::string& t : plan.tracks) md << " " << t << " | thesis " << t << " |";
-  md << " average (place) | thesis average (place) |\n|---|";
+  md << " average (place) | thesis average (place) |"
+     << (paired ? " vs the one above: mean, 95 % interval [%] (paired over seeds) |" : "") << "\n|---|";
   for (size_t i = 0; i < plan.tracks.size(); ++i) md << "---|---|";
-  md << "---|---|\n";
-  for (const RankedConfiguration& r : ranked) {
+  md << "---|---|" << (paired ? "---|" : "") << "\n";
+  for (size_t i = 0; i < ranked.size(); ++i) {
+    const RankedConfiguration& r = ranked[i];
     md << "| " << r.configuration << " |";
     for (const std::string& t : plan.tracks) {
       md << " " << Pct(r.difference_pct.at(t)) << " (" << r.place.at(t) << ") | "
          << ThesisDifference(plan.phase, centralized, r.configuration, t) << " |";
     }
     md << " " << Pct(r.average_difference_pct) << " (" << Fixed(r.average_place, 2) << ") | "
-       << ThesisAverage(plan.phase, centralized, r.configuration) << " |\n";
+       << ThesisAverage(plan.phase, centralized, r.configuration) << " |";
+    if (paired) md << " " << VersusAboveCell(r, i == 0) << " |";
+    md << "\n";
   }
 }
 
@@ -307,8 +321,10 @@ void RankingSections(std::ostringstream& md, const StudyPlan& plan, const StudyR
 }
 
 // Per track and estimator, and per estimator over every track: the mean over
-// the configurations of each seed, over the seeds (seed_statistics.h).
-void SeedTable(std::ostringstream& md, const StudyPlan& plan, const std::vector<SeedStatistics>& statistics) {
+// the configurations of each seed, over the seeds (seed_statistics.h); with
+// `pictures`, each track's seeds as a strip chart (study_pictures.h).
+void SeedTable(std::ostringstream& md, const StudyPlan& plan, const std::vector<SeedStatistics>& statistics,
+               bool pictures) {
   md << "\n## Over the " << plan.seeds.size()
      << " seeds: difference to odometry, mean with its 95 % confidence interval (Student's t)\n\n"
         "| faults | track | estimator | mean [%] | 95 % interval [%] | std. dev. [%] | worst seed [%] | runs "
@@ -321,6 +337,10 @@ void SeedTable(std::ostringstream& md, const StudyPlan& plan, const std::vector<
        << " | " << Pct(s.worst_difference_pct) << " (seed " << s.worst_seed << ") | " << s.runs_better_than_odometry
        << " of " << s.runs << " |\n";
   }
+  if (!pictures || !HasSeedCharts(plan)) return;
+  md << "\nEach seed's difference to odometry (dots, without faults), the mean (bar) and its 95 % interval "
+        "(whisker), per track:\n\n";
+  for (const std::string& t : plan.tracks) md << "![" << t << " per seed](charts/" << t << "_seeds.png)\n";
 }
 
 }  // namespace
@@ -328,7 +348,7 @@ void SeedTable(std::ostringstream& md, const StudyPlan& plan, const std::vector<
 std::string ReportMarkdown(const StudyPlan& plan, const StudyResult& result, bool pictures) {
   std::ostringstream md;
   ReportHead(md, plan, result);
-  if (plan.seeds.size() >= 2) SeedTable(md, plan, result.seed_statistics);
+  if (plan.seeds.size() >= 2) SeedTable(md, plan, result.seed_statistics, pictures);
   if (plan.phase == StudyPhase::kFaults) {
     md << "\n## Sensor faults: final-loop RMSE per case\n\n";
     FaultTable(md, plan, result.runs);

@@ -38,9 +38,9 @@ TEST_F(StudyPlanTest, PhaseOneIsEverySixteenConfigurationsOnFourTracksWithThreeL
   EXPECT_EQ(plan.configurations.front(), "N1");
   EXPECT_EQ(plan.configurations.back(), "S8");
   EXPECT_EQ(plan.loops, 3);
-  EXPECT_EQ(plan.seeds, (std::vector<uint64_t>{1}));
+  EXPECT_EQ(plan.seeds, (std::vector<uint64_t>{100}));  // a study reports: the first test seed
   ASSERT_EQ(plan.datasets.size(), 4u);  // one recording per track, replayed for every configuration
-  EXPECT_EQ(DatasetFileName(plan.datasets[2]), "circle_3loops_seed1.mcap");
+  EXPECT_EQ(DatasetFileName(plan.datasets[2]), "circle_3loops_seed100.mcap");
 }
 
 TEST_F(StudyPlanTest, PhaseTwoTakesTheBestFourOfPhaseOneFromTheSameFolder) {
@@ -153,7 +153,7 @@ TEST_F(StudyPlanTest, EveryCellIsOneReplayByTrackSeedConfigurationFaultCaseAndEs
   EXPECT_EQ(cells[3].configuration, "N3");
   EXPECT_EQ(cells[6].track, "circle");
   for (const StudyCell& cell : cells) {
-    EXPECT_EQ(cell.seed, 1u);
+    EXPECT_EQ(cell.seed, 100u);
     EXPECT_EQ(cell.fault_name, "none");
   }
   // The fault case varies just slower than the estimator.
@@ -186,9 +186,9 @@ TEST_F(StudyPlanTest, ACellOfTheMastCaseReplaysTheRecordingWithTheFaultyMasts) {
   const StudyCell& last = cells.back();  // eight, the masts' case
   ASSERT_EQ(last.fault_name, "8 masts");
   EXPECT_EQ(DatasetFileName(CellDataset(plan, last)), DatasetFileName(plan.datasets.back()));
-  EXPECT_EQ(DatasetFileName(CellDataset(plan, cells.front())), "line_3loops_seed1.mcap");
+  EXPECT_EQ(DatasetFileName(CellDataset(plan, cells.front())), "line_3loops_seed100.mcap");
   // The unit faults are injected into the healthy recording.
-  EXPECT_EQ(DatasetFileName(CellDataset(plan, cells[3])), "line_3loops_seed1.mcap") << cells[3].fault_name;
+  EXPECT_EQ(DatasetFileName(CellDataset(plan, cells[3])), "line_3loops_seed100.mcap") << cells[3].fault_name;
 }
 
 }  // namespace

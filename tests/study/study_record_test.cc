@@ -33,6 +33,13 @@ nlohmann::json ResultJson() {
             {"error",
              {{"median_m", 0.02}, {"p95_m", 0.2}, {"max_m", 0.25}, {"median_deg", 0.5}, {"p95_deg", 2.0},
               {"max_deg", 3.0}}}}},
+          {"revisit_merges",
+           {{"accepted", 9},
+            {"false", 0},
+            {"beyond_strict", 1},
+            {"error",
+             {{"median_m", 0.01}, {"p95_m", 0.04}, {"max_m", 0.06}, {"median_deg", 0.1}, {"p95_deg", 0.5},
+              {"max_deg", 0.9}}}}},
           {"tip_error", {{"median_m", nullptr}}},
           {"map_points", 1234},
           {"dataset", {{"sha256", "ab12"}}}};
@@ -90,6 +97,9 @@ TEST(StudyRecord, StudyJsonNamesEveryFieldAsOtherToolsReadIt) {
     "loop_closures": {"accepted": 4, "rejected": 2, "false": 1, "beyond_strict": 2,
                       "error": {"median_m": 0.02, "p95_m": 0.2, "max_m": 0.25,
                                 "median_deg": 0.5, "p95_deg": 2.0, "max_deg": 3.0}},
+    "revisit_merges": {"merged": 9, "false": 0, "beyond_strict": 1,
+                       "error": {"median_m": 0.01, "p95_m": 0.04, "max_m": 0.06,
+                                 "median_deg": 0.1, "p95_deg": 0.5, "max_deg": 0.9}},
     "tip_error_median_m": null, "map_points": 1234, "dataset_sha256": "ab12",
     "run_dir": "runs/circle/S2_core_seed7_faults_4_whiskers"})");
   EXPECT_EQ(ToJson(StudyRunRecordOfResult(kCell, 2, ResultJson())).dump(2), expected.dump(2));

@@ -12,7 +12,7 @@ cp "$out/phase1/study.json" "$out/study_one_job.json"
 "$wb" "${grid[@]}" -j 2 >/dev/null
 cmp "$out/study_one_job.json" "$out/phase1/study.json"
 
-head -c 1000 "$out/datasets/line_1loops_seed1.mcap" > "$out/truncated" && mv "$out/truncated" "$out/datasets/line_1loops_seed1.mcap"
+head -c 1000 "$out/datasets/line_1loops_seed100.mcap" > "$out/truncated" && mv "$out/truncated" "$out/datasets/line_1loops_seed100.mcap"
 "$wb" "${grid[@]}" -j 2 2>"$out/stderr" >/dev/null || { cat "$out/stderr"; exit 1; }
 cmp "$out/study_one_job.json" "$out/phase1/study.json"
 

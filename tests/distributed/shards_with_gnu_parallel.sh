@@ -29,8 +29,8 @@ refused "merge: '$out/unsharded' holds no shard of a study" "$out/machine_a" "$o
 refused "merge: shard 1 of 3 is given twice" "$out/machine_a" "$out/machine_a" "$out/machine_b"
 
 cp -r "$out/machine_b" "$out/truncated"
-rm "$out/truncated/phase1/runs/circle/N3_core_seed1/cell.json"
-refused "merge: the run '$out/truncated/phase1/runs/circle/N3_core_seed1' of shard 3 of 3 is missing or incomplete" \
+rm "$out/truncated/phase1/runs/circle/N3_core_seed100/cell.json"
+refused "merge: the run '$out/truncated/phase1/runs/circle/N3_core_seed100' of shard 3 of 3 is missing or incomplete" \
   "$out/machine_a" "$out/truncated"
 head -c 100 "$out/machine_b/phase1/shards/shard-3-of-3.json" > "$out/truncated/phase1/shards/shard-3-of-3.json"
 refused "merge: '$out/truncated/phase1/shards/shard-3-of-3.json' is not a complete shard manifest" \

@@ -44,16 +44,16 @@ grep -q "No cell regressed." "$phase/report.md"
 if "$wb" "${grid[@]}" --baseline "$out/better.json" --max-regression 5 >"$out/stdout" 2>"$out/stderr"; then
   echo "the gate passed a study 11 % worse than its baseline"; exit 1
 fi
-grep -q "^regressed    line S2 odometry seed 1: estimate RMSE .* (+11.1 %, allowed +5.0 %)$" "$out/stderr" || { cat "$out/stderr"; exit 1; }
+grep -q "^regressed    line S2 odometry seed 100: estimate RMSE .* (+11.1 %, allowed +5.0 %)$" "$out/stderr" || { cat "$out/stderr"; exit 1; }
 grep -q "1 cell(s) regressed against the baseline '$out/better.json'" "$out/stderr" || { cat "$out/stderr"; exit 1; }
 if grep -q "N3" "$out/stderr"; then echo "N3 did not regress but is named"; cat "$out/stderr"; exit 1; fi
 grep -q "^## Regressions against the baseline$" "$phase/report.md"
-grep -q "^| line | 1 | S2 | odometry | none | .* | +11.1 | 0 | 0 | RMSE |$" "$phase/report.md"
+grep -q "^| line | 100 | S2 | odometry | none | .* | +11.1 | 0 | 0 | RMSE |$" "$phase/report.md"
 "$python" -c 'import json, sys
 gate = json.load(open(sys.argv[1]))["regressions"]
 assert gate["passed"] is False and [c["config"] for c in gate["regressed"]] == ["S2"], gate' "$phase/study.json"
 
 expect_pass --baseline "$out/better.json" --max-regression 12
 expect_pass --baseline "$out/without_n3.json"
-grep -q "^new          line N3 odometry seed 1: not in the baseline$" "$out/stdout" || { cat "$out/stdout"; exit 1; }
+grep -q "^new          line N3 odometry seed 100: not in the baseline$" "$out/stdout" || { cat "$out/stdout"; exit 1; }
 echo "gate: passes on an identical baseline, fails naming S2 on a better one, passes within 12 % and with a new cell"

@@ -29,6 +29,7 @@ struct SimulateArgs {
   std::string compression = "zstd";  // McapWriterOptions' default
   std::string place;
   std::string mast_faults;
+  std::string driving = "exact";
   int random_mast_faults = 0;
   uint64_t mast_fault_seed = 1;
   bool quiet = false;
@@ -48,6 +49,7 @@ void RunSimulate(SimulateArgs& args) {
   options.hall.fast_8bit_readout = args.readout == "8bit";
   options.rm3_representation = ParseRm3Representation(args.rm3_representation);
   options.mast_faults = ParseSensorFaultPlan(args.mast_faults, args.mast_fault_seed);
+  options.driving.mode = ParseDrivingMode(args.driving);
   if (args.random_mast_faults > 0) {
     std::vector<int> every_whisker(kNumWhiskers);
     for (int w = 0; w < kNumWhiskers; ++w) every_whisker[static_cast<size_t>(w)] = w;
@@ -158,6 +160,13 @@ void AddSimulateCommand(CLI::App& app) {
                   "seeded times between 2.5 and 60 s")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--mast-fault-seed", args->mast_fault_seed, "Seed of the random mast faults")->capture_default_str();
+  cmd->add_option("--driving", args->driving,
+                  "How the robot follows the track: exact (on the rail: every loop the same line, for the goldens "
+                  "and regression) or realistic (a seeded, slowly varying error: about 5 cm lateral, 1.5 deg "
+                  "heading and 5 % speed RMS, correlated over 3 m of track; docs/tracks.md); recorded in the "
+                  "dataset")
+      ->check(CLI::IsMember({"exact", "realistic"}))
+      ->capture_default_str();
   cmd->add_flag("-q,--quiet", args->quiet, "No progress output");
   cmd->callback([args] { RunSimulate(*args); });
 }

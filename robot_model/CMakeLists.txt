@@ -1,7 +1,8 @@
 # The RM3 as the estimation side knows it, Bullet-free: kinematics, the tracks
-# and the follower, the odometry and IMU noise model, the sensor frame record,
-# the whisker configurations.
+# and the follower with its driving error, the odometry and IMU noise model,
+# the sensor frame record, the whisker configurations.
 add_library(wb_robot_model
+  driving_error.cc
   kinematics.cc
   odometry.cc
   path_follower.cc

@@ -176,7 +176,7 @@ class StatsGatherer {
 bool SimulationOptions::IsValid(std::string* why) const {
   if (!RequirePart(track, "track: ", why) || !RequirePart(world, "world: ", why) ||
       !RequirePart(arena.floor, "arena.floor: ", why) || !RequirePart(robot, "robot: ", why) ||
-      !RequirePart(follower, "follower: ", why) || !RequirePart(odometry, "odometry: ", why) ||
+      !RequirePart(follower, "follower: ", why) || !RequirePart(driving, "driving: ", why) || !RequirePart(odometry, "odometry: ", why) ||
       !RequirePart(hall, "hall: ", why) ||
       !RequirePositive(sensor_rate_hz, "sensor_rate_hz", why)) {
     return false;
@@ -203,6 +203,8 @@ SimulationStats Simulate(const SimulationOptions& options, const std::function<v
   const double duration_s =
       options.max_duration_s > 0.0 ? std::min(options.max_duration_s, track.duration_s()) : track.duration_s();
   const int64_t num_frames = static_cast<int64_t>(std::floor(duration_s / frame_dt_s + 1e-9)) + 1;
+  const DrivingError driving(options.seed, options.driving);
+  double travelled_m = 0.0;  // along the reference, where the driving error is read
   StatsGatherer stats;
   int64_t last_progress_s = -1;
   for (int64_t frame_index = 0; frame_index < num_frames; ++frame_index) {
@@ -217,7 +219,8 @@ SimulationStats Simulate(const SimulationOptions& options, const std::function<v
       on_progress(std::min(1.0, t_s / duration_s));
     }
     if (frame_index + 1 == num_frames) break;
-    run.ControlAndStep(reference, frame, ticks_per_frame);
+    run.ControlAndStep(driving.Apply(reference, travelled_m), frame, ticks_per_frame);
+    travelled_m += std::hypot(reference.vx_mps, reference.vy_mps) * frame_dt_s;
   }
   const SimulationStats result = stats.Finish(run.world());
   if (on_progress) on_progress(1.0);
@@ -275,6 +278,14 @@ nlohmann::json SimulationOptionsToJson(const SimulationOptions& o) {
   }
   if (!o.mast_faults.faults.empty()) j["mast_faults"] = SensorFaultPlanSpec(o.mast_faults);
   if (o.robot.mast.friction != MastOptions{}.friction) j["whisker"]["friction"] = o.robot.mast.friction;
+  if (o.driving.mode != DrivingMode::kExact) {
+    j["driving"] = {{"mode", DrivingModeName(o.driving.mode)}, {"lateral_rms_m", o.driving.lateral_rms_m},
+                    {"correlation_length_m", o.driving.correlation_length_m},
+                    {"heading_rms_deg", o.driving.heading_rms_deg},
+                    {"speed_rms_fraction", o.driving.speed_rms_fraction},
+                    {"max_lateral_offset_m", o.driving.max_lateral_offset_m},
+                    {"max_heading_error_deg", o.driving.max_heading_error_deg}};
+  }
   return j;
 }
 

@@ -12,6 +12,7 @@
 #include "io/rm3_whiskers.h"
 #include "physics/arena.h"
 #include "physics/world.h"
+#include "robot_model/driving_error.h"
 #include "robot_model/odometry.h"
 #include "robot_model/path_follower.h"
 #include "simulator/rm3_robot.h"
@@ -31,6 +32,9 @@ struct SimulationOptions {
   ArenaLayout arena = ThesisArenaLayout();
   Rm3Options robot;
   FollowerOptions follower;
+  // How the follower's reference strays from the track (exact: on the rail);
+  // recorded in the dataset's parameters when not exact.
+  DrivingErrorOptions driving;
   OdometryNoiseOptions odometry;
   HallUnitGeometry hall_geometry;
   HallSensorOptions hall;
@@ -52,7 +56,7 @@ struct SimulationStats {
   int64_t frames = 0;
   int64_t physics_ticks = 0;
   double simulated_s = 0.0;
-  double max_track_error_m = 0.0;  // ground truth vs the reference track
+  double max_track_error_m = 0.0;  // ground truth vs the track (with realistic driving: its offset too)
   double mean_active_whiskers = 0.0;
   // Odometry RMSE against ground truth (thesis eq. 1: planar position error over
   // every frame of the path so far), at the end of each loop.

@@ -1,4 +1,4 @@
-// The rules of TrackOptions, OdometryNoiseOptions and FollowerOptions, one
+// The rules of TrackOptions, DrivingErrorOptions, OdometryNoiseOptions and FollowerOptions, one
 // test each, and the entry points that check them.
 
 #include <gtest/gtest.h>
@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "robot_model/driving_error.h"
 #include "robot_model/odometry.h"
 #include "robot_model/path_follower.h"
 #include "robot_model/tracks.h"
@@ -35,6 +36,28 @@ INSTANTIATE_TEST_SUITE_P(
                              "spin_warmup_turns must not be negative, got -1"),
         Broken<TrackOptions>("StartMustBeFinite", [](TrackOptions* o) { o->start = Pose2{0.0, NAN, 0.0}; },
                              "start must be a finite pose")),
+    RuleName);
+
+INSTANTIATE_TEST_SUITE_P(
+    DrivingErrorOptions, RuleTest,
+    testing::Values(
+        Broken<DrivingErrorOptions>("LateralRmsMustNotBeNegative", [](DrivingErrorOptions* o) { o->lateral_rms_m = -0.05; },
+                                    "lateral_rms_m must not be negative, got -0.05"),
+        Broken<DrivingErrorOptions>("CorrelationLengthMustBePositive",
+                                    [](DrivingErrorOptions* o) { o->correlation_length_m = 0.0; },
+                                    "correlation_length_m must be positive, got 0"),
+        Broken<DrivingErrorOptions>("HeadingRmsStaysWithinTenDegrees",
+                                    [](DrivingErrorOptions* o) { o->heading_rms_deg = 12.0; },
+                                    "heading_rms_deg must be in [0, 10], got 12"),
+        Broken<DrivingErrorOptions>("SpeedRmsStaysWithinTenPerCent",
+                                    [](DrivingErrorOptions* o) { o->speed_rms_fraction = 0.2; },
+                                    "speed_rms_fraction must be in [0, 0.1], got 0.2"),
+        Broken<DrivingErrorOptions>("LateralBoundMustBePositive",
+                                    [](DrivingErrorOptions* o) { o->max_lateral_offset_m = 0.0; },
+                                    "max_lateral_offset_m must be positive, got 0"),
+        Broken<DrivingErrorOptions>("HeadingBoundMustBePositive",
+                                    [](DrivingErrorOptions* o) { o->max_heading_error_deg = -1.0; },
+                                    "max_heading_error_deg must be positive, got -1")),
     RuleName);
 
 INSTANTIATE_TEST_SUITE_P(
@@ -84,6 +107,7 @@ TEST(RobotModelOptions, DefaultsAndEveryNamedTrackAreValid) {
   std::string why;
   EXPECT_TRUE(OdometryNoiseOptions{}.IsValid(&why)) << why;
   EXPECT_TRUE(FollowerOptions{}.IsValid(&why)) << why;
+  EXPECT_TRUE(DrivingErrorOptions{}.IsValid(&why)) << why;
   for (const std::string& name : TrackNames()) {
     TrackOptions options;
     options.name = name;

@@ -1,6 +1,7 @@
 // The arena layout and the tracks are designed together (docs/tracks.md):
 // boxes pass under the body between the screws, walls stay clear of the
-// chassis. These tests drive the reference poses past every obstacle.
+// chassis. These tests drive the reference poses past every obstacle, on the
+// track and as realistic driving strays from it at worst.
 
 #include <gtest/gtest.h>
 
@@ -11,6 +12,7 @@
 #include <string>
 
 #include "physics/arena.h"
+#include "robot_model/driving_error.h"
 #include "simulator/calibration_places.h"
 #include "simulator/rm3_robot.h"
 #include "robot_model/tracks.h"
@@ -76,12 +78,17 @@ std::vector<TrackOptions> AllTracks() {
   return tracks;
 }
 
-// Asserts that along `track` no screw runs into a box and no wall touches the chassis.
-void ExpectClearOfObstacles(const Track& track, const std::string& label) {
+// Asserts that along `track`, shifted to its left by `lateral_offset_m` and
+// turned by `heading_error_rad`, no screw runs into a box and no wall touches the chassis.
+void ExpectClearOfObstacles(const Track& track, const std::string& label, double lateral_offset_m = 0.0,
+                            double heading_error_rad = 0.0) {
   const ArenaLayout layout = ThesisArenaLayout();
   const Rm3Options robot;
   for (double t = 0; t <= track.duration_s(); t += 0.05) {
-    const Pose2 pose = track.At(t).pose;
+    const Pose2 on_track = track.At(t).pose;
+    const Pose2 pose = {on_track.x_m - std::sin(on_track.yaw_rad) * lateral_offset_m,
+                        on_track.y_m + std::cos(on_track.yaw_rad) * lateral_offset_m,
+                        on_track.yaw_rad + heading_error_rad};
     const Rect chassis = AtPose(pose, 0, 0, robot.chassis_size_m.x() / 2, robot.chassis_size_m.y() / 2);
     for (const Obstacle& o : layout.obstacles) {
       const Rect obstacle = ObstacleRect(o);
@@ -104,6 +111,23 @@ void ExpectClearOfObstacles(const Track& track, const std::string& label) {
 TEST(ArenaClearance, NoScrewEverRunsIntoABoxAndNoWallTouchesTheChassis) {
   for (const TrackOptions& options : AllTracks()) {
     ExpectClearOfObstacles(MakeTrack(options), options.name + " (seed " + std::to_string(options.seed) + ")");
+  }
+}
+
+// Realistic driving (robot_model/driving_error.h) at its worst: the offset and
+// the heading error at their bounds, to either side, all along every track.
+TEST(ArenaClearance, TheWorstDrivingErrorStillKeepsTheScrewsOffEveryBoxAndTheChassisOffEveryWall) {
+  const DrivingErrorOptions driving;
+  const double heading_rad = driving.max_heading_error_deg * M_PI / 180.0;
+  for (const TrackOptions& options : AllTracks()) {
+    const Track track = MakeTrack(options);
+    for (double lateral_offset_m : {-driving.max_lateral_offset_m, driving.max_lateral_offset_m}) {
+      for (double heading_error_rad : {-heading_rad, heading_rad}) {
+        ExpectClearOfObstacles(track, options.name + " driven " + std::to_string(lateral_offset_m) + " m, " +
+                                          std::to_string(heading_error_rad) + " rad off",
+                               lateral_offset_m, heading_error_rad);
+      }
+    }
   }
 }
 

@@ -74,7 +74,7 @@ TEST(Driving, RealisticPassesOfATrackDifferByMoreThanThreeCentimetres) {
   EXPECT_GT(PassToPassSpread_m(TruthPasses(TwoPassesOfTheLine(DrivingMode::kRealistic))), 0.03);
 }
 
-TEST(Driving, ExactPassesOfATrackRepeatWithinOneCentimetre) {
+TEST(Driving, ExactPassesOfATrackRepeatWithinTwelveMillimetres) {
   EXPECT_LT(PassToPassSpread_m(TruthPasses(TwoPassesOfTheLine(DrivingMode::kExact))), 0.012);
 }
 

@@ -1,5 +1,6 @@
 add_library(wb_physics
   arena.cc
+  lab_arena.cc
   world.cc
 )
 target_link_libraries(wb_physics PUBLIC wb_common PkgConfig::BULLET Eigen3::Eigen)

@@ -28,15 +28,40 @@ Eigen::Vector3d ObstacleSize(ObstacleKind kind) {
     case ObstacleKind::kBox30x40x8: return {0.3, 0.4, 0.08};
     case ObstacleKind::kWall40x8x30: return {0.4, 0.08, 0.3};
     case ObstacleKind::kWall15x20x40: return {0.15, 0.2, 0.4};
+    case ObstacleKind::kBrick25x12x6_5: return {0.25, 0.12, 0.065};
+    case ObstacleKind::kFoamWall112x10x40: return {1.12, 0.10, 0.40};
+    case ObstacleKind::kFoamWall104x10x40: return {1.04, 0.10, 0.40};
+    case ObstacleKind::kBlock19_5x18_5x48_5: return {0.195, 0.185, 0.485};
   }
   throw std::invalid_argument("unknown obstacle kind " + std::to_string(static_cast<int>(kind)));
 }
 
+bool StandsBesideTheTrack(ObstacleKind kind) {
+  switch (kind) {
+    case ObstacleKind::kWall40x8x30:
+    case ObstacleKind::kWall15x20x40:
+    case ObstacleKind::kFoamWall112x10x40:
+    case ObstacleKind::kFoamWall104x10x40:
+    case ObstacleKind::kBlock19_5x18_5x48_5: return true;
+    case ObstacleKind::kBox20x20x8:
+    case ObstacleKind::kBox40x20x10:
+    case ObstacleKind::kBox30x20x10:
+    case ObstacleKind::kBox30x40x8:
+    case ObstacleKind::kBrick25x12x6_5: return false;
+  }
+  return false;
+}
+
 std::string ObstacleName(ObstacleKind kind) {
   const Eigen::Vector3d s = ObstacleSize(kind);
-  const bool wall = kind == ObstacleKind::kWall40x8x30 || kind == ObstacleKind::kWall15x20x40;
+  const char* family = kind == ObstacleKind::kBrick25x12x6_5           ? "brick"
+                       : kind == ObstacleKind::kBlock19_5x18_5x48_5      ? "block"
+                       : kind == ObstacleKind::kFoamWall112x10x40 ||
+                               kind == ObstacleKind::kFoamWall104x10x40 ? "foam_wall"
+                       : StandsBesideTheTrack(kind)                     ? "wall"
+                                                                        : "box";
   char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%s_%gx%gx%g", wall ? "wall" : "box", s.x(), s.y(), s.z());
+  std::snprintf(buffer, sizeof(buffer), "%s_%gx%gx%g", family, s.x(), s.y(), s.z());
   return buffer;
 }
 
@@ -44,6 +69,7 @@ ArenaLayout ThesisArenaLayout() {
   using K = ObstacleKind;
   constexpr double kAcross = M_PI / 2.0;  // obstacle x axis along world y
   ArenaLayout layout;
+  layout.name = "thesis";
   layout.obstacles = {
       // Loop, top straight (y = 0, heading +x): "two obstacles" before the first right turn.
       {K::kBox20x20x8, 1.2, 0.0, 0.0},
@@ -68,6 +94,19 @@ ArenaLayout ThesisArenaLayout() {
       {K::kWall15x20x40, -0.455, -2.0, 0.0},   // inside the loop's left straight
   };
   return layout;
+}
+
+const std::vector<std::string>& ArenaNames() {
+  static const std::vector<std::string> names = {"thesis", "lab"};
+  return names;
+}
+
+ArenaLayout ArenaLayoutNamed(const std::string& name) {
+  if (name == "thesis") return ThesisArenaLayout();
+  if (name == "lab") return LabArenaLayout();
+  std::string list;
+  for (const std::string& n : ArenaNames()) list += (list.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown arena '" + name + "': expected one of " + list);
 }
 
 namespace {

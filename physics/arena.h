@@ -1,6 +1,7 @@
 #pragma once
 
-// The test arena: floor, the six obstacle kinds of the thesis, and their layout.
+// The test arena: floor, the six obstacle kinds of the thesis, and their layout;
+// the four kinds of its real-robot lab and their layout (LabArenaLayout).
 //
 // Thesis [thesis: sec. 3.2.1]: four box kinds on the ground for the
 // bottom whiskers, two wall kinds for the side whiskers; the real field measured
@@ -31,11 +32,19 @@ enum class ObstacleKind : int {
   kBox30x40x8 = 4,   // box x 0.3, y 0.4, height 0.08 m
   kWall40x8x30 = 5,  // wall x 0.4, y 0.08, height 0.3 m
   kWall15x20x40 = 6, // wall x 0.15, y 0.2, height 0.4 m
+  // The lab arena's kinds [thesis: sec. 3.2.3]:
+  kBrick25x12x6_5 = 7,      // brick x 0.25, y 0.12, height 0.065 m
+  kFoamWall112x10x40 = 8,   // foam wall x 1.12, y 0.10, height 0.40 m
+  kFoamWall104x10x40 = 9,   // the shorter foam wall, x 1.04 m
+  kBlock19_5x18_5x48_5 = 10,  // large block x 0.195, y 0.185, height 0.485 m
 };
 
-// Full size (x, y, height) in metres of an obstacle kind, thesis section 3.2.1.
+// Full size (x, y, height) in metres of an obstacle kind, thesis sections 3.2.1 and 3.2.3.
 Eigen::Vector3d ObstacleSize(ObstacleKind kind);
 std::string ObstacleName(ObstacleKind kind);
+// True for the kinds that stand beside the track for the side whiskers (walls,
+// blocks), false for those the body passes over (boxes, bricks).
+bool StandsBesideTheTrack(ObstacleKind kind);
 
 struct Obstacle {
   ObstacleKind kind;
@@ -73,6 +82,9 @@ struct FloorOptions {
 };
 
 struct ArenaLayout {
+  // "thesis" or "lab" for the named layouts, recorded in a dataset's parameters
+  // when not "thesis"; empty for a bare floor or a hand-made layout.
+  std::string name;
   // World frame: origin at the common start of the loop tracks, x forward at
   // the start, z up. The arena rectangle in that frame:
   double min_x_m = -4.6, max_x_m = 7.2;  // 11.8 m
@@ -84,6 +96,14 @@ struct ArenaLayout {
 
 // Our layout of the thesis environment (see the header comment).
 ArenaLayout ThesisArenaLayout();
+// Our layout of the real-robot lab of [thesis: sec. 3.2.3] on the same rectangle:
+// bricks, foam walls and blocks placed by the rules above (physics/lab_arena.cc).
+ArenaLayout LabArenaLayout();
+// The names ArenaLayoutNamed knows, the default first.
+const std::vector<std::string>& ArenaNames();
+// The layout of that name; throws std::invalid_argument
+// "unknown arena 'NAME': expected one of thesis, lab" for any other.
+ArenaLayout ArenaLayoutNamed(const std::string& name);
 
 // The kinematic bodies of the layout's moving obstacles, in its order.
 struct ArenaBodies {

@@ -28,6 +28,7 @@ struct SimulateArgs {
   std::string rm3_representation = "spherical";  // the RM3 driver's default
   std::string compression = "zstd";  // McapWriterOptions' default
   std::string place;
+  std::string arena = "thesis";  // ThesisArenaLayout: every dataset made before --arena
   std::string mast_faults;
   int random_mast_faults = 0;
   uint64_t mast_fault_seed = 1;
@@ -35,6 +36,9 @@ struct SimulateArgs {
 };
 
 void RunSimulate(SimulateArgs& args) {
+  const FloorOptions floor = args.options.arena.floor;  // --floor-roughness, whatever the arena
+  args.options.arena = ArenaLayoutNamed(args.arena);
+  args.options.arena.floor = floor;
   if (!args.place.empty()) {
     const SimulationOptions& given = args.options;
     SimulationOptions spin = CalibrationSpinOptions(FindCalibrationPlace(args.place), given.seed);
@@ -88,6 +92,7 @@ void RunSimulate(SimulateArgs& args) {
     std::printf("mast faults  %s\n", SensorFaultPlanSpec(options.mast_faults).c_str());
   }
   std::printf("tracking     max %.3f m from the reference track\n", stats.max_track_error_m);
+  std::printf("whiskers     %.2f active on average\n", stats.mean_active_whiskers);
   std::printf("odometry     RMSE at the end of each loop:");
   for (double rmse : stats.odom_rmse_at_loop_end_m) std::printf(" %.3f", rmse);
   std::printf(" m\n");
@@ -130,6 +135,10 @@ void AddSimulateCommand(CLI::App& app) {
                   "the range the follower is tested on)")
       ->check(CLI::Range(0.0, 0.005))
       ->capture_default_str();
+  cmd->add_option("--arena", args->arena,
+                  "Arena: thesis (the simulated environment of the thesis) or lab (its real-robot lab: bricks, "
+                  "foam walls and blocks); docs/tracks.md; recorded in the dataset unless thesis")
+      ->capture_default_str();
   cmd->add_option("--duration", args->options.max_duration_s,
                   "Stop after this many simulated seconds (0 = the whole track)")
       ->check(CLI::NonNegativeNumber)
@@ -139,7 +148,8 @@ void AddSimulateCommand(CLI::App& app) {
                   "(B1, B2 bricks; S1, S2 bricks, spoiled; W1, W2 near walls; F1, F2 bare floor); replaces --track "
                   "and --loops")
       ->excludes(cmd->get_option("--track"))
-      ->excludes(cmd->get_option("--loops"));
+      ->excludes(cmd->get_option("--loops"))
+      ->excludes(cmd->get_option("--arena"));
   cmd->add_option("--mast-friction", args->options.robot.mast.friction,
                   "Friction coefficient of the mast tips (0: RM3_gazebo's frictionless masts; Bullet multiplies it "
                   "by the obstacle's)")

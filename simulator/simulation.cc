@@ -264,6 +264,8 @@ nlohmann::json SimulationOptionsToJson(const SimulationOptions& o) {
   if (o.track.start) {
     j["track"]["start"] = {{"x_m", o.track.start->x_m}, {"y_m", o.track.start->y_m}, {"yaw_rad", o.track.start->yaw_rad}};
   }
+  // The thesis arena is the default and stays unrecorded, so its datasets keep their bytes.
+  if (o.arena.name != "thesis") j["arena"]["name"] = o.arena.name;
   if (!o.arena.moving_obstacles.empty()) {
     nlohmann::json moving = nlohmann::json::array();
     for (const MovingObstacle& m : o.arena.moving_obstacles) {

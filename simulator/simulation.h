@@ -28,6 +28,7 @@ struct SimulationOptions {
   // whiskers at 20 Hz [rm3-ros: Whiskers_MUX_node.cpp]. Must divide the physics rate.
   double sensor_rate_hz = 100.0;
   WorldOptions world;
+  // The world (simulate --arena thesis|lab: ArenaLayoutNamed); its name is recorded in the parameters unless thesis.
   ArenaLayout arena = ThesisArenaLayout();
   Rm3Options robot;
   FollowerOptions follower;

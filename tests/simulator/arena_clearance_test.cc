@@ -58,8 +58,6 @@ double Distance(const Pose2& point, const Rect& r) {
   return std::hypot(std::max(0.0, std::abs(u) - r.half_x), std::max(0.0, std::abs(v) - r.half_y));
 }
 
-bool IsWall(ObstacleKind kind) { return kind == ObstacleKind::kWall40x8x30 || kind == ObstacleKind::kWall15x20x40; }
-
 std::vector<TrackOptions> AllTracks() {
   std::vector<TrackOptions> tracks;
   for (const std::string& name : TrackNames()) {
@@ -77,15 +75,15 @@ std::vector<TrackOptions> AllTracks() {
 }
 
 // Asserts that along `track` no screw runs into a box and no wall touches the chassis.
-void ExpectClearOfObstacles(const Track& track, const std::string& label) {
-  const ArenaLayout layout = ThesisArenaLayout();
+void ExpectClearOfObstacles(const Track& track, const std::string& label,
+                            const ArenaLayout& layout = ThesisArenaLayout()) {
   const Rm3Options robot;
   for (double t = 0; t <= track.duration_s(); t += 0.05) {
     const Pose2 pose = track.At(t).pose;
     const Rect chassis = AtPose(pose, 0, 0, robot.chassis_size_m.x() / 2, robot.chassis_size_m.y() / 2);
     for (const Obstacle& o : layout.obstacles) {
       const Rect obstacle = ObstacleRect(o);
-      if (IsWall(o.kind)) {
+      if (StandsBesideTheTrack(o.kind)) {
         ASSERT_FALSE(Overlap(chassis, obstacle)) << label << " at t = " << t << " s hits " << ObstacleName(o.kind)
                                                  << " at (" << o.x_m << ", " << o.y_m << ")";
         continue;
@@ -107,6 +105,13 @@ TEST(ArenaClearance, NoScrewEverRunsIntoABoxAndNoWallTouchesTheChassis) {
   }
 }
 
+TEST(LabArenaClearance, NoScrewEverRunsIntoABrickAndNoWallOrBlockTouchesTheChassis) {
+  for (const TrackOptions& options : AllTracks()) {
+    ExpectClearOfObstacles(MakeTrack(options), "lab, " + options.name + " (seed " + std::to_string(options.seed) + ")",
+                           LabArenaLayout());
+  }
+}
+
 TEST(ArenaClearance, CalibrationSpinsClearEveryObstacleAndOnlyBrickPlacesHaveABoxWithinReach) {
   const ArenaLayout layout = ThesisArenaLayout();
   const Rm3Options robot;
@@ -122,7 +127,7 @@ TEST(ArenaClearance, CalibrationSpinsClearEveryObstacleAndOnlyBrickPlacesHaveABo
       }
     }
     for (const Obstacle& o : layout.obstacles) {
-      if (IsWall(o.kind)) nearest_wall_m = std::min(nearest_wall_m, Distance(place.pose, ObstacleRect(o)));
+      if (StandsBesideTheTrack(o.kind)) nearest_wall_m = std::min(nearest_wall_m, Distance(place.pose, ObstacleRect(o)));
     }
     const bool bricks = place.kind == "bricks" || place.kind == "spoiled";
     EXPECT_EQ(under_whiskers.size(), bricks ? 1u : 0u) << place.name;
@@ -135,26 +140,58 @@ TEST(ArenaClearance, CalibrationSpinsClearEveryObstacleAndOnlyBrickPlacesHaveABo
   }
 }
 
-TEST(ArenaClearance, EveryBoxPassesUnderTheBodyOnSomeTrackAndEveryWallBesideIt) {
-  const ArenaLayout layout = ThesisArenaLayout();
+// The obstacles of `layout` that `track` passes: a box or brick under the body
+// between the screws, a wall or block within the side whiskers' reach (0.525 m
+// from the centre line).
+std::set<size_t> PassedObstacles(const Track& track, const ArenaLayout& layout) {
   const Rm3Options robot;
   std::set<size_t> passed;
-  for (const TrackOptions& options : AllTracks()) {
-    const Track track = MakeTrack(options);
-    for (double t = 0; t <= track.duration_s(); t += 0.05) {
-      const Pose2 pose = track.At(t).pose;
-      // Walls: within the side whiskers' reach (0.525 m from the centre line).
-      const Rect reach = AtPose(pose, 0, 0, robot.chassis_size_m.x() / 2, 0.53);
-      const Rect body = AtPose(pose, 0, 0, robot.chassis_size_m.x() / 2, 0.2);
-      for (size_t k = 0; k < layout.obstacles.size(); ++k) {
-        const Obstacle& o = layout.obstacles[k];
-        if (Overlap(IsWall(o.kind) ? reach : body, ObstacleRect(o))) passed.insert(k);
-      }
+  for (double t = 0; t <= track.duration_s(); t += 0.05) {
+    const Pose2 pose = track.At(t).pose;
+    const Rect reach = AtPose(pose, 0, 0, robot.chassis_size_m.x() / 2, 0.53);
+    const Rect body = AtPose(pose, 0, 0, robot.chassis_size_m.x() / 2, 0.2);
+    for (size_t k = 0; k < layout.obstacles.size(); ++k) {
+      const Obstacle& o = layout.obstacles[k];
+      if (Overlap(StandsBesideTheTrack(o.kind) ? reach : body, ObstacleRect(o))) passed.insert(k);
     }
+  }
+  return passed;
+}
+
+// Asserts that some track of AllTracks passes every obstacle of `layout`.
+void ExpectEveryObstaclePassed(const ArenaLayout& layout) {
+  std::set<size_t> passed;
+  for (const TrackOptions& options : AllTracks()) {
+    const std::set<size_t> by_track = PassedObstacles(MakeTrack(options), layout);
+    passed.insert(by_track.begin(), by_track.end());
   }
   for (size_t k = 0; k < layout.obstacles.size(); ++k) {
     EXPECT_TRUE(passed.count(k)) << ObstacleName(layout.obstacles[k].kind) << " at (" << layout.obstacles[k].x_m
-                                 << ", " << layout.obstacles[k].y_m << ") is never reached by any whisker";
+                                 << ", " << layout.obstacles[k].y_m << ") of the " << layout.name
+                                 << " arena is never reached by any whisker";
+  }
+}
+
+TEST(ArenaClearance, EveryBoxPassesUnderTheBodyOnSomeTrackAndEveryWallBesideIt) {
+  ExpectEveryObstaclePassed(ThesisArenaLayout());
+}
+
+TEST(LabArenaClearance, EveryBrickPassesUnderTheBodyOnSomeTrackAndEveryWallAndBlockBesideIt) {
+  ExpectEveryObstaclePassed(LabArenaLayout());
+}
+
+TEST(LabArenaClearance, EachThesisTrackPassesOverABrickAndBesideAWallOrBlock) {
+  const ArenaLayout layout = LabArenaLayout();
+  for (const std::string name : {"line", "circle", "u_shape", "eight"}) {
+    TrackOptions options;
+    options.name = name;
+    options.loops = 1;
+    int bricks = 0, beside = 0;
+    for (size_t k : PassedObstacles(MakeTrack(options), layout)) {
+      ++(StandsBesideTheTrack(layout.obstacles[k].kind) ? beside : bricks);
+    }
+    EXPECT_GE(bricks, 1) << name;
+    EXPECT_GE(beside, 1) << name;
   }
 }
 

@@ -144,6 +144,18 @@ TEST(Simulation, ABrokenSideMastHangsDownFromItsStartTimeAndIsRecordedInTheParam
   EXPECT_FALSE(SimulationOptionsToJson(healthy).contains("mast_faults"));
 }
 
+TEST(Simulation, TheLabArenaIsDrivenAndRecordedInTheParametersAndTheThesisArenaIsNot) {
+  SimulationOptions options;
+  options.track.name = "line";
+  options.arena = LabArenaLayout();
+  options.max_duration_s = 20.0;  // over the brick at x = 1.6 m, beside the block at x = 0.8 m
+  const SimulationStats stats = Simulate(options, [](const SimFrame&) {});
+  EXPECT_LT(stats.max_track_error_m, 0.1);
+  EXPECT_GT(stats.mean_active_whiskers, 0.0);
+  EXPECT_EQ(SimulationOptionsToJson(options)["arena"]["name"], "lab");
+  EXPECT_FALSE(SimulationOptionsToJson(SimulationOptions{}).contains("arena"));
+}
+
 TEST(Simulation, AUnitFaultAsAMastFaultIsRejected) {
   SimulationOptions options;
   options.mast_faults = ParseSensorFaultPlan("frozen:3@1", 0);

@@ -61,6 +61,7 @@ void RunCalibrationStudyCommand(StudyArgs& args) {
   if (given.regression_gate.enabled()) {
     throw std::invalid_argument("the calibration study has no regression gate: no --baseline");
   }
+  if (given.arena != "thesis") throw std::invalid_argument("the calibration places are in the thesis arena: no --arena");
   if (!given.configurations.empty()) options.configuration = given.configurations.front();
   ParseWhiskerConfiguration(options.configuration);  // a bad name fails before any simulation
   if (!given.tracks.empty()) options.tracks = given.tracks;
@@ -275,6 +276,10 @@ void AddStudyCommand(CLI::App& app) {
   cmd->add_flag("--per-axis-hinge", args->options.per_axis_hinge,
                 "Record the datasets with Bullet's per-axis mast hinge springs (simulate --per-axis-hinge; "
                 "not the calibration spins), in files of their own");
+  cmd->add_option("--arena", args->options.arena,
+                  "Record the datasets in this arena (simulate --arena): thesis, or lab, the thesis's real-robot "
+                  "lab, in files of their own; the final report then shows the thesis's Table 5")
+      ->capture_default_str();
   CLI::Option* baseline =
       cmd->add_option("--baseline", args->options.regression_gate.baseline_path,
                       "study.json of an earlier study: after writing its outputs, exit non-zero when a cell's estimate "

@@ -32,6 +32,7 @@ SimulationOptions OptionsFor(const DatasetKey& key) {
   options.mast_faults = ParseSensorFaultPlan(key.mast_faults, 0);
   options.robot.mast.axisymmetric_hinge = !key.per_axis_hinge;
   options.track.seed = key.track_seed;
+  options.arena = ArenaLayoutNamed(key.arena);
   return options;
 }
 

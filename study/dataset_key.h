@@ -24,11 +24,14 @@ struct DatasetKey {
   // The random track's layout (TrackOptions::seed); 0, the development
   // layout, for every other track.
   uint64_t track_seed = 0;
+  // The world (ArenaLayoutNamed): "thesis", or "lab", the thesis's real-robot lab.
+  std::string arena = "thesis";
   bool operator<(const DatasetKey& other) const;
 };
 // "<track>_<loops>loops_seed<seed>.mcap"; a calibration spin "spin_<place>_seed<seed>.mcap"; with faulty masts
 // "<track>_<loops>loops_seed<seed>_<n>masts_<10 hex of the spec's SHA-256>.mcap"; with per-axis hinges
-// "..._per_axis.mcap"; a random track of another layout "..._layout<track_seed>.mcap"
+// "..._per_axis.mcap"; a random track of another layout "..._layout<track_seed>.mcap"; in the lab arena
+// "..._lab.mcap"
 std::string DatasetFileName(const DatasetKey& key);
 
 }  // namespace wb

@@ -1,11 +1,13 @@
 #include "study/study_options.h"
 
+#include <algorithm>
 #include <set>
 #include <stdexcept>
 
 #include "common/fields.h"
 #include "common/option_rules.h"
 #include "study/option_rules.h"
+#include "physics/arena.h"
 
 namespace wb {
 
@@ -44,6 +46,8 @@ bool StudyOptions::IsValid(std::string* why) const {
   return Require(loops == 0 || (loops >= 1 && loops <= 20),
                  "loops must be 0 (the phase's default) or 1..20, got " + std::to_string(loops), why) &&
          SeedsEachOnce(seeds, why) && RequirePart(shard, "shard: ", why) &&
+         Require(std::find(ArenaNames().begin(), ArenaNames().end(), arena) != ArenaNames().end(),
+                 "arena must be thesis or lab, got '" + arena + "'", why) &&
          Require(jobs >= 1, "jobs must be at least 1, got " + std::to_string(jobs), why) &&
          Require(!output_dir.empty(), "output_dir must name a folder, got an empty name", why) &&
          Require(!estimators.empty(), "estimators must name at least one estimator, got none", why) &&

@@ -55,6 +55,9 @@ struct StudyOptions {
   // parameters were developed on (the final test's random track is a prefix
   // of the 1 km development run); a held-out final test draws another.
   uint64_t track_seed = 0;
+  // Record the datasets in this arena (simulate --arena): "thesis", the
+  // simulated environment, or "lab", its real-robot lab (final report: Table 5).
+  std::string arena = "thesis";
   // Compare the study with an earlier one's study.json (regression_gate.h); off by default.
   RegressionGateOptions regression_gate;
 

@@ -33,7 +33,8 @@ constexpr int kFaultStudyMasts = 8;
 // its key is built, for planning and for looking it up when replaying.
 DatasetKey StudyDataset(const StudyPlan& plan, const std::string& track, uint64_t seed,
                         const std::string& mast_faults) {
-  return {track, plan.loops, seed, mast_faults, "", plan.per_axis_hinge, track == "random" ? plan.track_seed : 0};
+  return {track, plan.loops, seed, mast_faults, "", plan.per_axis_hinge, track == "random" ? plan.track_seed : 0,
+          plan.arena};
 }
 
 // The configurations ranked best in a previous phase's study.json, if any.
@@ -154,6 +155,7 @@ StudyPlan PlanStudy(const StudyOptions& options) {
   plan.phase = options.phase;
   plan.per_axis_hinge = options.per_axis_hinge;
   plan.track_seed = options.track_seed;
+  plan.arena = options.arena;
   PlanTracks(options, &plan);
   PlanConfigurations(options, &plan);
   PlanEstimators(options, &plan);

@@ -195,7 +195,32 @@ std::string ThesisFinalTestCell(const StudyPlan& plan, const std::string& track,
   return reference;
 }
 
-// Table 4 (S2, 5 loops) and Table 6 (random track) beside ours.
+// The thesis's real-robot tests [thesis: sec. 4.2, Table 5] beside our runs on
+// the lab arena, both over the whole run: Table 5's three tests (replays of one
+// recording each) and our final loop's RMSE (over the path so far).
+void LabTable5(std::ostringstream& md, const std::vector<StudyRunRecord>& runs, const std::string& track) {
+  const nlohmann::json& table5 = ThesisResults()["table5_real_robot_S2"];
+  md << "Whole run in the lab arena beside the thesis's real robot (Table 5):\n\n"
+     << "| run | odom [m] | est / slam [m] | diff [%] |\n|---|---|---|---|\n";
+  for (const StudyRunRecord& run : runs) {
+    if (run.track != track || run.per_loop.empty()) continue;
+    const StudyLoopRecord& last = run.per_loop.back();
+    md << "| ours " << run.config << " " << run.estimator << ", seed " << run.seed << " | "
+       << Fixed(last.odom_rmse_m, 3) << " | " << Fixed(last.est_rmse_m, 3) << " | " << Pct(last.difference_pct)
+       << " |\n";
+  }
+  if (table5.contains(track)) {
+    for (size_t i = 0; i < table5[track]["odom_m"].size(); ++i) {
+      const double odom_m = table5[track]["odom_m"][i], slam_m = table5[track]["slam_m"][i];
+      md << "| thesis S2, test " << i + 1 << " | " << Fixed(odom_m, 3) << " | " << Fixed(slam_m, 3) << " | "
+         << Pct(100.0 * (odom_m - slam_m) / odom_m) << " |\n";
+    }
+    md << "| thesis S2, average | | | " << Pct(table5[track]["average_difference_pct"]) << " |\n";
+  }
+  md << "\n";
+}
+
+// Table 4 (S2, 5 loops) and Table 6 (random track) beside ours; in the lab arena Table 5 too.
 void FinalTables(std::ostringstream& md, const StudyPlan& plan, const std::vector<StudyRunRecord>& runs) {
   for (const std::string& t : plan.tracks) {
     md << "### " << t << "\n\n| loop |";
@@ -213,6 +238,7 @@ void FinalTables(std::ostringstream& md, const StudyPlan& plan, const std::vecto
       md << " " << ThesisFinalTestCell(plan, t, k) << " |\n";
     }
     md << "\n";
+    if (plan.arena == "lab") LabTable5(md, runs, t);
   }
 }
 
@@ -279,6 +305,7 @@ void ReportHead(std::ostringstream& md, const StudyPlan& plan, const StudyResult
      << "; configurations are ranked by **" << plan.ranking_estimator << "**\n- Seeds:";
   for (uint64_t s : plan.seeds) md << " " << s;
   md << " (" << SeedRolesOf(plan.seeds) << ")" << SeedRoleNote(plan.seeds);
+  if (plan.arena != "thesis") md << "\n- Arena: " << plan.arena << " (docs/tracks.md)";
   md << "\n\nDifference = (odometry RMSE - estimate RMSE) / odometry RMSE at the end of the final loop (thesis "
         "section 4.1.1); positive is better than odometry. Thesis figures are its published ones "
         "[thesis], for comparison only: its datasets are not ours.\n\n";
@@ -354,7 +381,8 @@ std::string ReportMarkdown(const StudyPlan& plan, const StudyResult& result, boo
     FaultTable(md, plan, result.runs);
     if (pictures) PicturesMarkdown(md, plan, result);
   } else if (plan.phase == StudyPhase::kFinal) {
-    md << "\n## Final test: RMSE at the end of each loop (thesis Table 4, Table 6)\n\n";
+    md << "\n## Final test: RMSE at the end of each loop (thesis Table 4, Table 6"
+       << (plan.arena == "lab" ? "; the lab arena's whole run beside Table 5" : "") << ")\n\n";
     FinalTables(md, plan, result.runs);
     if (pictures) PicturesMarkdown(md, plan, result);
   } else {

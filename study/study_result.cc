@@ -30,6 +30,8 @@ nlohmann::json StudyJson(const StudyOptions& options, const StudyPlan& plan, con
                                  {"per_axis_hinge", key.per_axis_hinge},
                                  {"track_seed", key.track_seed},
                                  {"sha256", result.dataset_sha256.at(key)}});
+    // Only off the default, so thesis-arena studies keep their study.json.
+    if (key.arena != "thesis") study["datasets"].back()["arena"] = key.arena;
   }
   study["runs"] = nlohmann::json::array();
   for (const StudyRunRecord& run : result.runs) study["runs"].push_back(ToJson(run));

@@ -41,18 +41,22 @@ std::string ShardManifestPath(const StudyShard& shard) {
 }
 
 nlohmann::json StudyPlanInputs(const StudyOptions& options, const StudyPlan& plan) {
-  return {{"phase", StudyPhaseName(plan.phase)},
-          {"tracks", plan.tracks},
-          {"configurations", plan.configurations},
-          {"configurations_source", plan.configurations_source},
-          {"estimators", plan.estimators},
-          {"seeds", plan.seeds},
-          {"loops", plan.loops},
-          {"per_axis_hinge", plan.per_axis_hinge},
-          {"track_seed", plan.track_seed},
-          {"render", options.render},
-          {"map_voxel_size_m", options.replay.map_voxel_size_m},
-          {"estimator_parameters", options.replay.estimator_parameters}};
+  nlohmann::json inputs = {
+      {"phase", StudyPhaseName(plan.phase)},
+      {"tracks", plan.tracks},
+      {"configurations", plan.configurations},
+      {"configurations_source", plan.configurations_source},
+      {"estimators", plan.estimators},
+      {"seeds", plan.seeds},
+      {"loops", plan.loops},
+      {"per_axis_hinge", plan.per_axis_hinge},
+      {"track_seed", plan.track_seed},
+      {"render", options.render},
+      {"map_voxel_size_m", options.replay.map_voxel_size_m},
+      {"estimator_parameters", options.replay.estimator_parameters}};
+  // Only off the default, so thesis-arena shards keep their inputs.
+  if (plan.arena != "thesis") inputs["arena"] = plan.arena;
+  return inputs;
 }
 
 StudyOptions StudyOptionsOfPlanInputs(const nlohmann::json& inputs, const std::string& output_dir) {
@@ -70,6 +74,7 @@ StudyOptions StudyOptionsOfPlanInputs(const nlohmann::json& inputs, const std::s
     options.loops = inputs.at("loops").get<int>();
     options.per_axis_hinge = inputs.at("per_axis_hinge").get<bool>();
     options.track_seed = inputs.at("track_seed").get<uint64_t>();
+    options.arena = inputs.value("arena", "thesis");
     options.render = inputs.at("render").get<bool>();
     options.replay.map_voxel_size_m = inputs.at("map_voxel_size_m").get<double>();
     options.replay.estimator_parameters = inputs.at("estimator_parameters");

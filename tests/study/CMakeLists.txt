@@ -18,6 +18,7 @@ wb_add_test_program(study_tests
     study_options_test.cc
     study_pictures_test.cc
     study_plan_test.cc
+    study_report_test.cc
     study_record_test.cc
     study_shard_test.cc
   LIBS wb_study

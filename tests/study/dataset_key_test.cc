@@ -16,6 +16,15 @@ TEST(StudyDatasetFileName, NamesARecordingByTrackLoopsAndSeedAndByItsFaultyMasts
   EXPECT_EQ(DatasetFileName({"random", 5, 100, "", "", false, 101}), "random_5loops_seed100_layout101.mcap");
 }
 
+TEST(StudyDatasetKey, ALabArenaRecordingIsAKeyAndAFileOfItsOwn) {
+  DatasetKey lab{"circle", 5, 100, "", ""};
+  lab.arena = "lab";
+  const DatasetKey thesis{"circle", 5, 100, "", ""};
+  EXPECT_EQ(DatasetFileName(lab), "circle_5loops_seed100_lab.mcap");
+  EXPECT_EQ(DatasetFileName(thesis), "circle_5loops_seed100.mcap");
+  EXPECT_TRUE(lab < thesis || thesis < lab);
+}
+
 TEST(StudyDatasetKey, RecordingsThatDifferOnlyInTheirHingesAreTwoKeys) {
   const DatasetKey axisymmetric{"eight", 3, 1, "", "", false};
   const DatasetKey per_axis{"eight", 3, 1, "", "", true};

@@ -33,6 +33,8 @@ INSTANTIATE_TEST_SUITE_P(
                              "shard: index must be 1..4, got 5"),
         Broken<StudyOptions>("TheShardCountIsAtLeastOne", [](StudyOptions* o) { o->shard = {1, 0}; },
                              "shard: count must be at least 1, got 0"),
+        Broken<StudyOptions>("TheArenaIsThesisOrLab", [](StudyOptions* o) { o->arena = "moon"; },
+                             "arena must be thesis or lab, got 'moon'"),
         Broken<StudyOptions>("AtLeastOneJobRuns", [](StudyOptions* o) { o->jobs = 0; },
                              "jobs must be at least 1, got 0"),
         Broken<StudyOptions>("TheOutputFolderHasAName", [](StudyOptions* o) { o->output_dir = ""; },

@@ -112,6 +112,19 @@ TEST_F(StudyPlanTest, WithPerAxisHingesEveryRecordingOfTheStudyHasThemAndAFileOf
   EXPECT_FALSE(PlanStudy(Options(StudyPhase::kFaults)).datasets.back().per_axis_hinge);
 }
 
+TEST_F(StudyPlanTest, InTheLabArenaEveryRecordingOfTheStudyIsThereAndHasAFileOfItsOwn) {
+  StudyOptions options = Options(StudyPhase::kFaults);
+  options.arena = "lab";
+  const StudyPlan plan = PlanStudy(options);
+  ASSERT_FALSE(plan.datasets.empty());
+  for (const DatasetKey& key : plan.datasets) {
+    const std::string name = DatasetFileName(key);
+    EXPECT_EQ(key.arena, "lab") << name;
+    EXPECT_EQ(name.substr(name.size() - std::string("_lab.mcap").size()), "_lab.mcap");
+  }
+  EXPECT_EQ(PlanStudy(Options(StudyPhase::kFaults)).datasets.back().arena, "thesis");
+}
+
 TEST_F(StudyPlanTest, ATrackSeedLaysOutTheRandomTrackOnlyAndTheOthersShareTheirRecordings) {
   StudyOptions options = Options(StudyPhase::kFinal);
   options.track_seed = 101;

@@ -48,6 +48,19 @@ TEST(StudyShard, TheShardsCoverEveryCellOnceInBlocksThatDifferByOneAtMost) {
   }
 }
 
+TEST(StudyShard, TheLabArenaIsInThePlanInputsAndTheThesisArenaIsNot) {
+  StudyOptions options;
+  options.tracks = {"line"};
+  options.arena = "lab";
+  const nlohmann::json inputs = StudyPlanInputs(options, PlanStudy(options));
+  EXPECT_EQ(inputs.at("arena"), "lab");
+  EXPECT_EQ(StudyOptionsOfPlanInputs(inputs, "elsewhere").arena, "lab");
+  options.arena = "thesis";
+  const nlohmann::json thesis = StudyPlanInputs(options, PlanStudy(options));
+  EXPECT_FALSE(thesis.contains("arena"));
+  EXPECT_EQ(StudyOptionsOfPlanInputs(thesis, "elsewhere").arena, "thesis");
+}
+
 TEST(StudyShard, ThePlanInputsPlanTheSameStudyAgain) {
   StudyOptions options;
   options.phase = StudyPhase::kPhase2;

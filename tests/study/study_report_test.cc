@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include "study/study_result.h"
+
 namespace wb {
 namespace {
 
@@ -46,6 +48,20 @@ TEST(StudyReport, TheThesisArenasFinalTestShowsNoTableFive) {
   const std::string md = ReportMarkdown(FinalPlan("thesis"), OneRun(), false);
   EXPECT_EQ(md.find("Table 5"), std::string::npos) << md;
   EXPECT_EQ(md.find("Arena"), std::string::npos) << md;
+}
+
+TEST(StudyJson, ALabRecordingNamesItsArenaAndAThesisOneDoesNot) {
+  StudyPlan plan = FinalPlan("lab");
+  DatasetKey lab{"circle", 2, 1, "", ""};
+  lab.arena = "lab";
+  const DatasetKey thesis{"circle", 2, 1, "", ""};
+  plan.datasets = {lab, thesis};
+  StudyResult result = OneRun();
+  result.dataset_sha256 = {{lab, "aa"}, {thesis, "bb"}};
+  const nlohmann::json datasets = StudyJson(StudyOptions{}, plan, result)["datasets"];
+  ASSERT_EQ(datasets.size(), 2u);
+  EXPECT_EQ(datasets[0].value("arena", ""), "lab");
+  EXPECT_FALSE(datasets[1].contains("arena"));
 }
 
 }  // namespace

@@ -3,7 +3,7 @@
 // 11.80 m x 7.20 m, with bricks for the bottom whiskers and four foam walls
 // (one shorter) and four large blocks for the side whiskers. The thesis gives
 // the sizes and the wall and block counts, but neither the brick count nor any
-// position (its Figure 13 is a photograph). Our choice, docs/tracks.md "The lab
+// position (its Figure 13, a top view, is not in our copy). Our choice, docs/tracks.md "The lab
 // arena": a brick wherever ThesisArenaLayout has a box (the recreated
 // environment), laid across the track (0.25 m wide, under the 0.454 m gap
 // between the screws, 0.065 m under the 0.20 m chassis bottom); foam walls

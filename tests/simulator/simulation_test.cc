@@ -153,7 +153,8 @@ TEST(Simulation, TheLabArenaIsDrivenAndRecordedInTheParametersAndTheThesisArenaI
   EXPECT_LT(stats.max_track_error_m, 0.1);
   EXPECT_GT(stats.mean_active_whiskers, 0.0);
   EXPECT_EQ(SimulationOptionsToJson(options)["arena"]["name"], "lab");
-  EXPECT_FALSE(SimulationOptionsToJson(SimulationOptions{}).contains("arena"));
+  const SimulationOptions thesis_arena;
+  EXPECT_FALSE(SimulationOptionsToJson(thesis_arena).contains("arena"));
 }
 
 TEST(Simulation, AUnitFaultAsAMastFaultIsRejected) {

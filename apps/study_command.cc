@@ -195,6 +195,19 @@ void RunHeldoutCommand(const StudyArgs& args) {
   std::printf("summary      %s/heldout/summary.md\n", given.output_dir.c_str());
 }
 
+// --baseline and --max-regression: the regression gate (docs/study.md).
+void AddRegressionGateOptions(CLI::App* cmd, RegressionGateOptions* gate) {
+  CLI::Option* baseline =
+      cmd->add_option("--baseline", gate->baseline_path,
+                      "study.json of an earlier study: after writing its outputs, exit non-zero when a cell's estimate "
+                      "RMSE grew by more than --max-regression or its false loop closures grew (docs/study.md)")
+          ->check(CLI::ExistingFile);
+  cmd->add_option("--max-regression", gate->max_regression_pct,
+                  "Percent by which a cell's estimate RMSE may exceed the baseline's")
+      ->needs(baseline)
+      ->capture_default_str();
+}
+
 void RunStudyCommand(StudyArgs& args) {
   if (args.phase == "calibration") {
     RunCalibrationStudyCommand(args);
@@ -246,7 +259,7 @@ void AddStudyCommand(CLI::App& app) {
   cmd->add_option("--loops", args->options.loops, "Loops per track (default: 3; final: 5)");
   cmd->add_option("--seeds", args->seeds,
                   "Dataset seeds: a range, a list or both, e.g. 100-119 or 1,2,5 (default: --seed; phase 2: 5 from "
-                  "--seed)");
+                  "--seed; heldout: 10 from --seed)");
   cmd->add_option("--shard", args->shard,
                   "Run only shard K of N of the cells (K/N, e.g. 2/4), for GNU parallel or a Slurm job array; join "
                   "the shards with whiskerbench merge (docs/study.md)");
@@ -280,15 +293,7 @@ void AddStudyCommand(CLI::App& app) {
                   "Record the datasets in this arena (simulate --arena): thesis, or lab, the thesis's real-robot "
                   "lab, in files of their own; the final report then shows the thesis's Table 5")
       ->capture_default_str();
-  CLI::Option* baseline =
-      cmd->add_option("--baseline", args->options.regression_gate.baseline_path,
-                      "study.json of an earlier study: after writing its outputs, exit non-zero when a cell's estimate "
-                      "RMSE grew by more than --max-regression or its false loop closures grew (docs/study.md)")
-          ->check(CLI::ExistingFile);
-  cmd->add_option("--max-regression", args->options.regression_gate.max_regression_pct,
-                  "Percent by which a cell's estimate RMSE may exceed the baseline's")
-      ->needs(baseline)
-      ->capture_default_str();
+  AddRegressionGateOptions(cmd, &args->options.regression_gate);
   cmd->add_flag("--resimulate", args->resimulate, "Simulate every dataset again instead of reusing recordings");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress output");
   cmd->callback([args, seed, track_seed] {

@@ -23,8 +23,16 @@ TEST(RunResultJson, HasEveryKeyOfResultJson) {
                                             "enabled_whiskers", "est_rmse_m", "estimator", "estimator_overrides",
                                             "estimator_parameters", "estimator_statistics", "frames",
                                             "loop_closures", "map_points", "odom_rmse_m", "parameters",
-                                            "per_loop", "rpe", "sensor_faults", "tip_error",
+                                            "per_loop", "revisit_merges", "rpe", "sensor_faults", "tip_error",
                                             "whiskerbench_version"}));
+}
+
+TEST(RunResultJson, ScoresRevisitMergesLikeLoopClosuresButWithoutRejections) {
+  const nlohmann::json j = ToJson(SmallRun());
+  for (const char* key : {"accepted", "false", "beyond_strict", "each", "error", "false_if_beyond"}) {
+    EXPECT_TRUE(j["revisit_merges"].contains(key)) << key;
+  }
+  EXPECT_FALSE(j["revisit_merges"].contains("rejected"));
 }
 
 TEST(RunResultJson, WritesTheProvenanceAndTheOptions) {

@@ -26,35 +26,47 @@ void RequireTestSeeds(const std::vector<uint64_t>& seeds) {
   }
 }
 
-// The statistics over the seeds of one (track, estimator) group; "" = every track.
-const SeedStatistics* GroupOf(const StudyResult& result, const std::string& track, const std::string& estimator) {
-  for (const SeedStatistics& s : result.seed_statistics) {
-    if (s.config.empty() && s.track == track && s.estimator == estimator && s.faults == "none") return &s;
-  }
-  return nullptr;
-}
-
-nlohmann::json RowJson(const HeldoutStage& stage, const std::string& track, const std::string& estimator) {
-  const RunSummary runs = SummariseRuns(stage.result.runs, track, estimator);
-  nlohmann::json row = {{"track", track.empty() ? "all" : track},
-                        {"estimator", estimator},
-                        {"mean_odom_rmse_m", runs.mean_odom_rmse_m},
-                        {"mean_est_rmse_m", runs.mean_est_rmse_m},
-                        {"closures_accepted", runs.accepted},
-                        {"closures_false", runs.false_accepted},
-                        {"closures_beyond_strict", runs.beyond_strict},
-                        {"revisits_merged", runs.merges},
-                        {"merges_false", runs.merges_false},
-                        {"merges_beyond_strict", runs.merges_beyond_strict}};
-  if (const SeedStatistics* s = GroupOf(stage.result, track, estimator)) row["over_seeds"] = ToJson(*s);
-  return row;
-}
-
 // The tracks of a stage, then "" for all of them together.
 std::vector<std::string> TracksAndAll(const StudyPlan& plan) {
   std::vector<std::string> tracks = plan.tracks;
   tracks.push_back("");
   return tracks;
+}
+
+// One row of a stage's summary: a track ("" = all) and estimator, its runs and its statistics over the seeds.
+struct HeldoutRow {
+  std::string track;
+  std::string estimator;
+  RunSummary runs;
+  const SeedStatistics* over_seeds = nullptr;  // in the stage's result; null where there is none
+};
+
+// Every (track, estimator) of the stage, tracks then all, in the plan's order.
+std::vector<HeldoutRow> RowsOf(const HeldoutStage& stage) {
+  std::vector<HeldoutRow> rows;
+  for (const std::string& track : TracksAndAll(stage.plan)) {
+    for (const std::string& e : stage.plan.estimators) {
+      rows.push_back({track, e, SummariseRuns(stage.result.runs, track, e),
+                      FindTrackStatistics(stage.result.seed_statistics, track, e)});
+    }
+  }
+  return rows;
+}
+
+nlohmann::json RowJson(const HeldoutRow& row) {
+  const RunSummary& runs = row.runs;
+  nlohmann::json json = {{"track", row.track.empty() ? "all" : row.track},
+                         {"estimator", row.estimator},
+                         {"mean_odom_rmse_m", runs.mean_odom_rmse_m},
+                         {"mean_est_rmse_m", runs.mean_est_rmse_m},
+                         {"closures_accepted", runs.accepted},
+                         {"closures_false", runs.false_accepted},
+                         {"closures_beyond_strict", runs.beyond_strict},
+                         {"revisits_merged", runs.merges},
+                         {"merges_false", runs.merges_false},
+                         {"merges_beyond_strict", runs.merges_beyond_strict}};
+  if (row.over_seeds != nullptr) json["over_seeds"] = ToJson(*row.over_seeds);
+  return json;
 }
 
 void StageTable(std::ostringstream& md, const HeldoutStage& stage) {
@@ -64,20 +76,17 @@ void StageTable(std::ostringstream& md, const HeldoutStage& stage) {
      << "| track | estimator | mean odometry RMSE [m] | mean estimate RMSE [m] | difference, mean [%] | 95 % "
         "interval [%] | worst seed [%] | (cell, seed) pairs better than odometry | loop closures accepted / false / "
         "beyond 5 cm or 1° | revisits merged / false / beyond 5 cm or 1° |\n|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const std::string& track : TracksAndAll(plan)) {
-    for (const std::string& e : plan.estimators) {
-      if (e == "odometry") continue;
-      const RunSummary r = SummariseRuns(stage.result.runs, track, e);
-      const SeedStatistics* s = GroupOf(stage.result, track, e);
-      if (s == nullptr) continue;
-      const MeanWithInterval& d = s->difference_pct;
-      md << "| " << (track.empty() ? "**all**" : track) << " | " << e << " | " << Fixed(r.mean_odom_rmse_m, 3)
-         << " | " << Fixed(r.mean_est_rmse_m, 3) << " | " << Pct(d.mean) << " | " << Pct(d.ci95_low) << " to "
-         << Pct(d.ci95_high) << " | " << Pct(s->worst_difference_pct) << " (seed " << s->worst_seed << ") | "
-         << s->runs_better_than_odometry << " of " << s->runs << " | " << r.accepted << " / " << r.false_accepted
-         << " / " << r.beyond_strict << " | " << r.merges << " / " << r.merges_false << " / " << r.merges_beyond_strict
-         << " |\n";
-    }
+  for (const HeldoutRow& row : RowsOf(stage)) {
+    if (row.estimator == "odometry" || row.over_seeds == nullptr) continue;
+    const RunSummary& r = row.runs;
+    const SeedStatistics& s = *row.over_seeds;
+    const MeanWithInterval& d = s.difference_pct;
+    md << "| " << (row.track.empty() ? "**all**" : row.track) << " | " << row.estimator << " | "
+       << Fixed(r.mean_odom_rmse_m, 3) << " | " << Fixed(r.mean_est_rmse_m, 3) << " | " << Pct(d.mean) << " | "
+       << Pct(d.ci95_low) << " to " << Pct(d.ci95_high) << " | " << Pct(s.worst_difference_pct) << " (seed "
+       << s.worst_seed << ") | " << s.runs_better_than_odometry << " of " << s.runs << " | " << r.accepted << " / "
+       << r.false_accepted << " / " << r.beyond_strict << " | " << r.merges << " / " << r.merges_false << " / "
+       << r.merges_beyond_strict << " |\n";
   }
 }
 
@@ -116,9 +125,7 @@ nlohmann::json HeldoutSummaryJson(const StudyOptions& given, const std::vector<H
                         {"loops", stage.plan.loops},
                         {"track_seed", stage.plan.track_seed},
                         {"rows", nlohmann::json::array()}};
-    for (const std::string& track : TracksAndAll(stage.plan)) {
-      for (const std::string& e : stage.plan.estimators) s["rows"].push_back(RowJson(stage, track, e));
-    }
+    for (const HeldoutRow& row : RowsOf(stage)) s["rows"].push_back(RowJson(row));
     summary["stages"].push_back(std::move(s));
   }
   return summary;

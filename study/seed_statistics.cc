@@ -103,6 +103,14 @@ std::vector<SeedStatistics> StatisticsOverSeeds(const StudyPlan& plan, const std
   return all;
 }
 
+const SeedStatistics* FindTrackStatistics(const std::vector<SeedStatistics>& all, const std::string& track,
+                                          const std::string& estimator) {
+  for (const SeedStatistics& s : all) {
+    if (s.config.empty() && s.track == track && s.estimator == estimator && s.faults == "none") return &s;
+  }
+  return nullptr;
+}
+
 nlohmann::json ToJson(const SeedStatistics& s) {
   const MeanWithInterval& d = s.difference_pct;
   return {{"track", s.track},

@@ -54,6 +54,11 @@ struct SeedStatistics {
 // its runs with that seed.
 std::vector<SeedStatistics> StatisticsOverSeeds(const StudyPlan& plan, const std::vector<StudyRunRecord>& runs);
 
+// The group over the configurations of one track ("" = every track) and
+// estimator, without faults; null where there is none.
+const SeedStatistics* FindTrackStatistics(const std::vector<SeedStatistics>& all, const std::string& track,
+                                          const std::string& estimator);
+
 nlohmann::json ToJson(const SeedStatistics& statistics);
 
 }  // namespace wb

@@ -81,12 +81,11 @@ std::vector<StripGroup> SeedChartGroups(const StudyPlan& plan, const StudyResult
     StripGroup group;
     group.label = e;
     group.rgb = kPalette[groups.size() % 4];
-    for (const SeedStatistics& s : result.seed_statistics) {
-      if (s.track != track || !s.config.empty() || s.estimator != e || s.faults != "none") continue;
-      for (const SeedValue& v : s.per_seed) group.values.push_back(v.difference_pct);
-      group.mean = s.difference_pct.mean;
-      group.interval_low = s.difference_pct.ci95_low;
-      group.interval_high = s.difference_pct.ci95_high;
+    if (const SeedStatistics* s = FindTrackStatistics(result.seed_statistics, track, e)) {
+      for (const SeedValue& v : s->per_seed) group.values.push_back(v.difference_pct);
+      group.mean = s->difference_pct.mean;
+      group.interval_low = s->difference_pct.ci95_low;
+      group.interval_high = s->difference_pct.ci95_high;
     }
     groups.push_back(group);
   }

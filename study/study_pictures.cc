@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <vector>
 
 #include "common/file_util.h"
@@ -18,6 +19,9 @@ namespace {
 // Of the estimators but odometry, in the plan's order, in both charts.
 const Rgb8 kPalette[] = {{0, 114, 189}, {217, 83, 25}, {119, 172, 48}, {126, 47, 142}};
 const Rgb8 kOdometryChartRgb{kOdometryRgb[0], kOdometryRgb[1], kOdometryRgb[2]};
+
+// The k-th estimator but odometry's colour, the same in both charts.
+Rgb8 EstimatorRgb(size_t k) { return kPalette[k % std::size(kPalette)]; }
 
 const StudyRunRecord* FindRun(const std::vector<StudyRunRecord>& runs, const std::string& track,
                               const std::string& config, const std::string& estimator, uint64_t seed) {
@@ -45,7 +49,7 @@ std::vector<ChartSeries> LoopErrorSeries(const StudyPlan& plan, const StudyResul
     const StudyRunRecord* run = FindRun(result.runs, track, config, e, seed);
     ChartSeries s;
     s.label = e;
-    s.rgb = kPalette[colour++ % 4];
+    s.rgb = EstimatorRgb(colour++);
     for (const StudyLoopRecord& loop : run->per_loop) s.rmse_m.push_back(loop.est_rmse_m);
     series.push_back(s);
   }
@@ -80,7 +84,7 @@ std::vector<StripGroup> SeedChartGroups(const StudyPlan& plan, const StudyResult
     if (e == "odometry") continue;
     StripGroup group;
     group.label = e;
-    group.rgb = kPalette[groups.size() % 4];
+    group.rgb = EstimatorRgb(groups.size());
     if (const SeedStatistics* s = FindTrackStatistics(result.seed_statistics, track, e)) {
       for (const SeedValue& v : s->per_seed) group.values.push_back(v.difference_pct);
       group.mean = s->difference_pct.mean;
